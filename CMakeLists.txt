@@ -1,0 +1,61 @@
+# vibcon: design tool for vibratory conveyors of planetary regolith on finned troughs.
+cmake_minimum_required(VERSION 3.20)
+project(vibcon VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VIBCON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VIBCON_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+add_compile_options(-Wall -Wextra)
+if(VIBCON_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(toml11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+include(GNUInstallDirs)
+# Where an installed vibcon looks for its shipped data (default scenario, calibrations).
+set(VIBCON_INSTALL_DATADIR "${CMAKE_INSTALL_FULL_DATADIR}/vibcon")
+
+# Version and commit baked into the binary; re-read at every build so --version never lies.
+add_custom_target(vibcon_version_header
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DOUTPUT=${CMAKE_BINARY_DIR}/generated/vibcon_version.hpp
+    -DVERSION=${PROJECT_VERSION}
+    -DSOURCE_DATADIR=${CMAKE_SOURCE_DIR}/data
+    -DINSTALL_DATADIR=${VIBCON_INSTALL_DATADIR}
+    -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/vibcon_version.hpp)
+
+add_subdirectory(core)
+add_subdirectory(models)
+foreach(layer dem calibrate optimize)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
+add_subdirectory(cli)
+add_subdirectory(bench)
+
+if(VIBCON_BUILD_TESTS)
+  find_package(Catch2 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vibcon)

@@ -1,0 +1,11 @@
+// Registration of the subcommands of the one `vibcon` executable. Each command lives in its own
+// file and only parses options, calls the libraries and prints or writes.
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace vibcon::cli {
+
+void register_predict_command(CLI::App& app);
+void register_sweep_command(CLI::App& app);
+
+}  // namespace vibcon::cli

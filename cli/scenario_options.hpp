@@ -1,0 +1,28 @@
+// Options every command shares: the scenario file and per-field overrides, each with its unit
+// in its name. Overrides are applied to the file's scenario and the result is validated again.
+#pragma once
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/scenario.hpp"
+
+namespace vibcon::cli {
+
+struct ScenarioOptions {
+  std::string scenario_path;  // empty: the shipped paper scenario
+  std::optional<double> amplitude_mm, frequency_hz, incline_deg;
+  std::optional<double> tan_alpha, tan_beta, fin_height_mm;
+  bool smooth = false;
+  std::optional<double> normal_amplitude_ratio, normal_phase_deg;
+  std::optional<std::string> planet;
+  std::optional<double> gravity_m_s2;
+  std::optional<double> friction, restitution, particle_diameter_mm, bed_depth_mm;
+};
+
+void add_scenario_options(CLI::App& cmd, ScenarioOptions& opts);
+// The scenario file (or the default) with the overrides applied; InputError on bad values.
+Scenario build_scenario(const ScenarioOptions& opts);
+
+}  // namespace vibcon::cli

@@ -1,0 +1,17 @@
+# core: the problem description shared by every model, the DEM and the exporters.
+add_library(vibcon_core
+  data_paths.cpp
+  drive.cpp
+  environment.cpp
+  fin_profile.cpp
+  input_error.cpp
+  material.cpp
+  metrics.cpp
+  provenance.cpp
+  scenario.cpp
+  scenario_io.cpp
+  text_file.cpp
+  toml_reader.cpp)
+add_dependencies(vibcon_core vibcon_version_header)
+target_include_directories(vibcon_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(vibcon_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json toml11::toml11)

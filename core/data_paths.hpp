@@ -1,0 +1,14 @@
+// Where the shipped data (default scenario, presets, calibrations) lives: $VIBCON_DATA_DIR,
+// then an installed tree beside the executable (<prefix>/share/vibcon), then the source tree.
+#pragma once
+#include <filesystem>
+
+namespace vibcon {
+
+std::filesystem::path data_directory();
+// data_directory() / relative; InputError naming both when the file is absent.
+std::filesystem::path data_file(const std::filesystem::path& relative);
+// The paper's trough, the default scenario of every command.
+std::filesystem::path default_scenario_path();
+
+}  // namespace vibcon

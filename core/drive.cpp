@@ -1,0 +1,40 @@
+// Sinusoidal trough motion and its derivatives.
+#include "core/drive.hpp"
+
+#include <cmath>
+
+#include "core/input_error.hpp"
+#include "core/units.hpp"
+
+namespace vibcon {
+
+Drive::Drive(double amplitude_m, double frequency_hz, NormalMotion normal)
+    : amplitude_m_(amplitude_m),
+      frequency_hz_(frequency_hz),
+      omega_(2.0 * units::pi * frequency_hz),
+      normal_(normal) {
+  require_positive("drive.amplitude_mm", amplitude_m * 1e3);
+  require_positive("drive.frequency_hz", frequency_hz);
+  require_non_negative("drive.normal_amplitude_ratio", normal.amplitude_ratio);
+  require_finite("drive.normal_phase_deg", normal.phase_rad);
+}
+
+double Drive::x(double t) const { return amplitude_m_ * std::sin(omega_ * t); }
+double Drive::x_velocity(double t) const { return amplitude_m_ * omega_ * std::cos(omega_ * t); }
+double Drive::x_acceleration(double t) const {
+  return -amplitude_m_ * omega_ * omega_ * std::sin(omega_ * t);
+}
+
+double Drive::z(double t) const {
+  return normal_.amplitude_ratio * amplitude_m_ * std::sin(omega_ * t + normal_.phase_rad);
+}
+double Drive::z_velocity(double t) const {
+  return normal_.amplitude_ratio * amplitude_m_ * omega_ *
+         std::cos(omega_ * t + normal_.phase_rad);
+}
+double Drive::z_acceleration(double t) const {
+  return -normal_.amplitude_ratio * amplitude_m_ * omega_ * omega_ *
+         std::sin(omega_ * t + normal_.phase_rad);
+}
+
+}  // namespace vibcon

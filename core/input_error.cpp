@@ -1,0 +1,55 @@
+// Uniform messages for rejected input values.
+#include "core/input_error.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace vibcon {
+
+namespace {
+std::string format_value(double v) {
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+}  // namespace
+
+void throw_bad_field(const std::string& field, double value, const std::string& requirement) {
+  throw_bad_field(field, format_value(value), requirement);
+}
+
+void throw_bad_field(const std::string& field, const std::string& value,
+                     const std::string& requirement) {
+  throw InputError(field + " = " + value + ": " + requirement);
+}
+
+void require_finite(const std::string& field, double value) {
+  if (!std::isfinite(value)) throw_bad_field(field, value, "must be a finite number");
+}
+
+void require_positive(const std::string& field, double value) {
+  require_finite(field, value);
+  if (!(value > 0.0)) throw_bad_field(field, value, "must be > 0");
+}
+
+void require_non_negative(const std::string& field, double value) {
+  require_finite(field, value);
+  if (!(value >= 0.0)) throw_bad_field(field, value, "must be >= 0");
+}
+
+void require_in_closed(const std::string& field, double value, double lo, double hi) {
+  require_finite(field, value);
+  if (!(value >= lo && value <= hi))
+    throw_bad_field(field, value,
+                    "must be in [" + format_value(lo) + ", " + format_value(hi) + "]");
+}
+
+void require_in_open(const std::string& field, double value, double lo, double hi) {
+  require_finite(field, value);
+  if (!(value > lo && value < hi))
+    throw_bad_field(field, value,
+                    "must be in (" + format_value(lo) + ", " + format_value(hi) + ")");
+}
+
+}  // namespace vibcon

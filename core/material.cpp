@@ -1,0 +1,46 @@
+// Derived elastic constants and the range checks of the material table.
+#include "core/material.hpp"
+
+#include "core/input_error.hpp"
+
+namespace vibcon {
+
+double Material::particle_youngs_pa() const {
+  return 2.0 * particle_shear_modulus_pa * (1.0 + particle_poisson);
+}
+double Material::wall_youngs_pa() const {
+  return 2.0 * wall_shear_modulus_pa * (1.0 + wall_poisson);
+}
+
+double Material::effective_youngs_pp() const {
+  const double e = particle_youngs_pa(), nu = particle_poisson;
+  return 1.0 / (2.0 * (1.0 - nu * nu) / e);
+}
+double Material::effective_youngs_pw() const {
+  return 1.0 / ((1.0 - particle_poisson * particle_poisson) / particle_youngs_pa() +
+                (1.0 - wall_poisson * wall_poisson) / wall_youngs_pa());
+}
+double Material::effective_shear_pp() const {
+  return 1.0 / (2.0 * (2.0 - particle_poisson) / particle_shear_modulus_pa);
+}
+double Material::effective_shear_pw() const {
+  return 1.0 / ((2.0 - particle_poisson) / particle_shear_modulus_pa +
+                (2.0 - wall_poisson) / wall_shear_modulus_pa);
+}
+
+void validate(const Material& m) {
+  require_positive("material.particle_density_kg_m3", m.particle_density_kg_m3);
+  require_positive("material.particle_shear_modulus_pa", m.particle_shear_modulus_pa);
+  require_in_open("material.particle_poisson", m.particle_poisson, -1.0, 0.5);
+  require_positive("material.wall_density_kg_m3", m.wall_density_kg_m3);
+  require_positive("material.wall_shear_modulus_pa", m.wall_shear_modulus_pa);
+  require_in_open("material.wall_poisson", m.wall_poisson, -1.0, 0.5);
+  require_in_closed("material.restitution_pp", m.restitution_pp, 0.0, 1.0);
+  require_in_closed("material.restitution_pw", m.restitution_pw, 0.0, 1.0);
+  require_non_negative("material.friction_pp", m.friction_pp);
+  require_non_negative("material.friction_pw", m.friction_pw);
+  require_non_negative("material.rolling_pp", m.rolling_pp);
+  require_non_negative("material.rolling_pw", m.rolling_pw);
+}
+
+}  // namespace vibcon

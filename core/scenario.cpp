@@ -1,0 +1,62 @@
+// Scenario defaults, frame-resolved gravity and whole-scenario validation.
+#include "core/scenario.hpp"
+
+#include <cmath>
+
+#include "core/input_error.hpp"
+#include "core/units.hpp"
+
+namespace vibcon {
+
+double Bed::effective_depth_m(const Trough& trough) const {
+  if (depth_m > 0.0) return depth_m;
+  return sample_volume_m3 / (trough.length_m * trough.width_m);
+}
+
+double Bed::bulk_density_kg_m3(double particle_density_kg_m3) const {
+  return packing_fraction * particle_density_kg_m3;
+}
+
+void validate(const Bed& b) {
+  require_positive("bed.sample_volume_mm3", b.sample_volume_m3 / units::mm3);
+  require_non_negative("bed.particle_diameter_mm", units::m_to_mm(b.particle_diameter_m));
+  require_non_negative("bed.diameter_min_mm", units::m_to_mm(b.diameter_min_m));
+  require_non_negative("bed.diameter_max_mm", units::m_to_mm(b.diameter_max_m));
+  if (b.diameter_min_m > b.particle_diameter_m || b.diameter_max_m < b.particle_diameter_m)
+    throw_bad_field("bed.diameter_min_mm/diameter_max_mm",
+                    std::to_string(units::m_to_mm(b.diameter_min_m)) + ".." +
+                        std::to_string(units::m_to_mm(b.diameter_max_m)),
+                    "must bracket bed.particle_diameter_mm");
+  if (b.particle_count < 1)
+    throw_bad_field("bed.particle_count", b.particle_count, "must be >= 1");
+  require_in_open("bed.packing_fraction", b.packing_fraction, 0.0, 0.75);
+  require_non_negative("bed.depth_mm", units::m_to_mm(b.depth_m));
+}
+
+void validate(const Trough& t) {
+  require_positive("trough.length_mm", units::m_to_mm(t.length_m));
+  require_positive("trough.width_mm", units::m_to_mm(t.width_m));
+  require_in_open("trough.incline_deg", units::rad_to_deg(t.incline_rad), -90.0, 90.0);
+  if (!t.fins.is_smooth() && t.fins.pitch_m() > t.length_m)
+    throw_bad_field("fins.height_mm", units::m_to_mm(t.fins.height_m()),
+                    "gives a fin pitch longer than the trough");
+}
+
+double Scenario::gravity_along() const { return -gravity() * std::sin(trough.incline_rad); }
+double Scenario::gravity_normal() const { return -gravity() * std::cos(trough.incline_rad); }
+
+Scenario paper_scenario() { return Scenario{}; }
+
+void validate(const Scenario& s) {
+  validate(s.trough);
+  validate(s.material);
+  validate(s.bed);
+  require_positive("environment.gravity_m_s2", s.environment.gravity_m_s2);
+  const double d = s.bed.particle_diameter_m;
+  if (!s.trough.fins.is_smooth() && d > s.trough.fins.pitch_m())
+    throw_bad_field("bed.particle_diameter_mm", units::m_to_mm(d),
+                    "must not exceed the fin pitch (" +
+                        std::to_string(units::m_to_mm(s.trough.fins.pitch_m())) + " mm)");
+}
+
+}  // namespace vibcon

@@ -1,0 +1,209 @@
+// TOML -> Scenario with strict keys, and Scenario -> JSON/TOML.
+#include "core/scenario_io.hpp"
+
+#include <cstdint>
+#include <iomanip>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "core/text_file.hpp"
+#include "core/toml_reader.hpp"
+#include "core/units.hpp"
+
+namespace vibcon {
+
+namespace {
+
+using units::deg_to_rad;
+using units::mm_to_m;
+using units::m_to_mm;
+using units::rad_to_deg;
+
+void read_trough(TomlTable t, TomlTable fins_table, Trough& trough) {
+  trough.length_m = mm_to_m(t.number("length_mm", m_to_mm(trough.length_m)));
+  trough.width_m = mm_to_m(t.number("width_mm", m_to_mm(trough.width_m)));
+  trough.incline_rad = deg_to_rad(t.number("incline_deg", rad_to_deg(trough.incline_rad)));
+  t.reject_unknown_keys();
+
+  const FinProfile& d = trough.fins;
+  const std::string profile = fins_table.string("profile", d.is_smooth() ? "smooth" : "sawtooth");
+  if (profile == "smooth") {
+    trough.fins = FinProfile::smooth();
+  } else if (profile == "sawtooth") {
+    const double ta = fins_table.number("tan_alpha", d.is_smooth() ? 2.0 : d.tan_alpha());
+    const double tb = fins_table.number("tan_beta", d.is_smooth() ? 0.5 : d.tan_beta());
+    const double h = fins_table.number("height_mm", d.is_smooth() ? 0.4 : m_to_mm(d.height_m()));
+    trough.fins = FinProfile::sawtooth(ta, tb, mm_to_m(h));
+  } else {
+    throw_bad_field(fins_table.field("profile"), "\"" + profile + "\"",
+                    "must be \"sawtooth\" or \"smooth\"");
+  }
+  fins_table.reject_unknown_keys();
+}
+
+Drive read_drive(TomlTable t, const Drive& d) {
+  const double a = t.number("amplitude_mm", m_to_mm(d.amplitude_m()));
+  const double f = t.number("frequency_hz", d.frequency_hz());
+  NormalMotion n = d.normal();
+  n.amplitude_ratio = t.number("normal_amplitude_ratio", n.amplitude_ratio);
+  n.phase_rad = deg_to_rad(t.number("normal_phase_deg", rad_to_deg(n.phase_rad)));
+  t.reject_unknown_keys();
+  return Drive(mm_to_m(a), f, n);
+}
+
+void read_material(TomlTable t, Material& m) {
+  m.particle_density_kg_m3 = t.number("particle_density_kg_m3", m.particle_density_kg_m3);
+  m.particle_shear_modulus_pa = t.number("particle_shear_modulus_pa", m.particle_shear_modulus_pa);
+  m.particle_poisson = t.number("particle_poisson", m.particle_poisson);
+  m.wall_density_kg_m3 = t.number("wall_density_kg_m3", m.wall_density_kg_m3);
+  m.wall_shear_modulus_pa = t.number("wall_shear_modulus_pa", m.wall_shear_modulus_pa);
+  m.wall_poisson = t.number("wall_poisson", m.wall_poisson);
+  m.restitution_pp = t.number("restitution_pp", m.restitution_pp);
+  m.restitution_pw = t.number("restitution_pw", m.restitution_pw);
+  m.friction_pp = t.number("friction_pp", m.friction_pp);
+  m.friction_pw = t.number("friction_pw", m.friction_pw);
+  m.rolling_pp = t.number("rolling_pp", m.rolling_pp);
+  m.rolling_pw = t.number("rolling_pw", m.rolling_pw);
+  t.reject_unknown_keys();
+}
+
+void read_bed(TomlTable t, Bed& b) {
+  b.sample_volume_m3 = t.number("sample_volume_mm3", b.sample_volume_m3 / units::mm3) * units::mm3;
+  const double d_mm = t.number("particle_diameter_mm", m_to_mm(b.particle_diameter_m));
+  b.particle_diameter_m = mm_to_m(d_mm);
+  // A monodisperse bed unless a range is given.
+  b.diameter_min_m = mm_to_m(t.number("diameter_min_mm", d_mm));
+  b.diameter_max_m = mm_to_m(t.number("diameter_max_mm", d_mm));
+  const long count = t.integer("particle_count", b.particle_count);
+  if (count < 1 || count > 100000000)
+    throw_bad_field(t.field("particle_count"), static_cast<double>(count), "must be in [1, 1e8]");
+  b.particle_count = static_cast<int>(count);
+  b.packing_fraction = t.number("packing_fraction", b.packing_fraction);
+  b.depth_m = mm_to_m(t.number("depth_mm", m_to_mm(b.depth_m)));
+  t.reject_unknown_keys();
+}
+
+void read_environment(TomlTable t, Environment& e) {
+  const bool has_g = t.has("gravity_m_s2");
+  const std::string planet = t.string("planet", has_g ? "custom" : e.planet);
+  if (planet == "custom") {
+    if (!has_g) throw InputError(t.where("gravity_m_s2") + ": required when planet = \"custom\"");
+    e = Environment{"custom", t.number("gravity_m_s2", 0.0)};
+  } else {
+    e = environment_for_planet(planet);
+    if (has_g)
+      throw InputError(t.where("gravity_m_s2") +
+                       ": give either a named planet or planet = \"custom\" with a gravity");
+  }
+  t.reject_unknown_keys();
+}
+
+}  // namespace
+
+Scenario read_scenario_text(const std::string& text, const std::string& origin) {
+  toml::value root;
+  try {
+    std::istringstream in(text);
+    root = toml::parse(in, origin);
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    throw InputError(origin + ": not valid TOML: " + what.substr(0, what.find('\n')));
+  }
+  TomlTable top(root, origin, "");
+  Scenario s = paper_scenario();
+  s.source = origin;
+  s.name = top.string("name", s.name);
+  read_trough(top.table("trough"), top.table("fins"), s.trough);
+  s.drive = read_drive(top.table("drive"), s.drive);
+  read_material(top.table("material"), s.material);
+  read_bed(top.table("bed"), s.bed);
+  read_environment(top.table("environment"), s.environment);
+  top.reject_unknown_keys();
+  try {
+    validate(s);
+  } catch (const InputError& e) {
+    throw InputError(origin + ": " + e.what());
+  }
+  return s;
+}
+
+Scenario read_scenario_file(const std::string& path) {
+  return read_scenario_text(read_text_file(path), path);
+}
+
+nlohmann::json scenario_to_json(const Scenario& s) {
+  const FinProfile& f = s.trough.fins;
+  nlohmann::json fins = {{"profile", f.is_smooth() ? "smooth" : "sawtooth"}};
+  if (!f.is_smooth()) {
+    fins["tan_alpha"] = f.tan_alpha();
+    fins["tan_beta"] = f.tan_beta();
+    fins["height_mm"] = m_to_mm(f.height_m());
+  }
+  const Material& m = s.material;
+  return {
+      {"name", s.name},
+      {"trough",
+       {{"length_mm", m_to_mm(s.trough.length_m)},
+        {"width_mm", m_to_mm(s.trough.width_m)},
+        {"incline_deg", rad_to_deg(s.trough.incline_rad)}}},
+      {"fins", fins},
+      {"drive",
+       {{"amplitude_mm", m_to_mm(s.drive.amplitude_m())},
+        {"frequency_hz", s.drive.frequency_hz()},
+        {"normal_amplitude_ratio", s.drive.normal().amplitude_ratio},
+        {"normal_phase_deg", rad_to_deg(s.drive.normal().phase_rad)}}},
+      {"material",
+       {{"particle_density_kg_m3", m.particle_density_kg_m3},
+        {"particle_shear_modulus_pa", m.particle_shear_modulus_pa},
+        {"particle_poisson", m.particle_poisson},
+        {"wall_density_kg_m3", m.wall_density_kg_m3},
+        {"wall_shear_modulus_pa", m.wall_shear_modulus_pa},
+        {"wall_poisson", m.wall_poisson},
+        {"restitution_pp", m.restitution_pp},
+        {"restitution_pw", m.restitution_pw},
+        {"friction_pp", m.friction_pp},
+        {"friction_pw", m.friction_pw},
+        {"rolling_pp", m.rolling_pp},
+        {"rolling_pw", m.rolling_pw}}},
+      {"bed",
+       {{"sample_volume_mm3", s.bed.sample_volume_m3 / units::mm3},
+        {"particle_diameter_mm", m_to_mm(s.bed.particle_diameter_m)},
+        {"diameter_min_mm", m_to_mm(s.bed.diameter_min_m)},
+        {"diameter_max_mm", m_to_mm(s.bed.diameter_max_m)},
+        {"particle_count", s.bed.particle_count},
+        {"packing_fraction", s.bed.packing_fraction},
+        {"depth_mm", m_to_mm(s.bed.depth_m)}}},
+      {"environment",
+       {{"planet", s.environment.planet}, {"gravity_m_s2", s.environment.gravity_m_s2}}},
+  };
+}
+
+std::string scenario_to_toml(const Scenario& s) {
+  nlohmann::json j = scenario_to_json(s);
+  // Named planets are written by name only: the reader refuses a gravity beside a name.
+  if (s.environment.planet != "custom") j["environment"].erase("gravity_m_s2");
+  std::ostringstream out;
+  out << std::setprecision(17);
+  out << "name = " << j["name"].dump() << "\n";
+  for (const char* section : {"trough", "fins", "drive", "material", "bed", "environment"}) {
+    out << "\n[" << section << "]\n";
+    for (const auto& [k, v] : j[section].items()) out << k << " = " << v.dump() << "\n";
+  }
+  return out.str();
+}
+
+std::string scenario_hash(const Scenario& s) {
+  nlohmann::json j = scenario_to_json(s);
+  j.erase("name");
+  const std::string text = j.dump();  // keys sorted by nlohmann's default map
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  std::ostringstream out;
+  out << std::hex << std::setw(16) << std::setfill('0') << h;
+  return out.str();
+}
+
+}  // namespace vibcon

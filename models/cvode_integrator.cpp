@@ -1,0 +1,123 @@
+// CVODE (Adams, fixed-point iteration: the phases are non-stiff) behind a checked interface.
+#include "models/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.hpp>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <stdexcept>
+
+namespace vibcon {
+
+namespace {
+void check(int flag, const char* call, const std::string& detail = "") {
+  if (flag < 0)
+    throw std::runtime_error(std::string("CVODE ") + call + " failed with flag " +
+                             std::to_string(flag) + (detail.empty() ? "" : ": " + detail));
+}
+}  // namespace
+
+struct CvodeIntegrator::Impl {
+  sundials::Context context;
+  int n;
+  N_Vector y = nullptr;
+  N_Vector atol = nullptr;
+  SUNNonlinearSolver nls = nullptr;
+  void* mem = nullptr;
+  double rtol;
+  Rhs rhs;
+  Roots roots;
+  int n_roots = -1;
+  bool initialised = false;
+  std::string last_error;
+
+  static int rhs_trampoline(double t, N_Vector y, N_Vector ydot, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    self->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+  static int root_trampoline(double t, N_Vector y, double* g, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    self->roots(t, N_VGetArrayPointer(y), g);
+    return 0;
+  }
+  static void error_handler(int, const char*, const char* function, char* msg, void* data) {
+    // Keep CVODE quiet on stderr; the message travels in the exception instead.
+    static_cast<Impl*>(data)->last_error = std::string(function) + ": " + msg;
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(int n, double relative_tolerance,
+                                 std::vector<double> absolute_tolerance)
+    : impl_(std::make_unique<Impl>()) {
+  if (static_cast<int>(absolute_tolerance.size()) != n)
+    throw std::invalid_argument("CvodeIntegrator: one absolute tolerance per component");
+  impl_->n = n;
+  impl_->rtol = relative_tolerance;
+  impl_->y = N_VNew_Serial(n, impl_->context);
+  impl_->atol = N_VNew_Serial(n, impl_->context);
+  if (!impl_->y || !impl_->atol) throw std::runtime_error("CVODE N_VNew_Serial failed");
+  for (int i = 0; i < n; ++i) {
+    NV_Ith_S(impl_->y, i) = 0.0;
+    NV_Ith_S(impl_->atol, i) = absolute_tolerance[i];
+  }
+  impl_->mem = CVodeCreate(CV_ADAMS, impl_->context);
+  if (!impl_->mem) throw std::runtime_error("CVODE CVodeCreate failed");
+  check(CVodeSetErrHandlerFn(impl_->mem, &Impl::error_handler, impl_.get()), "CVodeSetErrHandlerFn");
+}
+
+CvodeIntegrator::~CvodeIntegrator() {
+  if (impl_->mem) CVodeFree(&impl_->mem);
+  if (impl_->nls) SUNNonlinSolFree(impl_->nls);
+  if (impl_->y) N_VDestroy(impl_->y);
+  if (impl_->atol) N_VDestroy(impl_->atol);
+}
+
+void CvodeIntegrator::start(double t0, const double* y0, Rhs rhs, int n_roots, Roots roots) {
+  Impl& s = *impl_;
+  s.rhs = std::move(rhs);
+  s.roots = std::move(roots);
+  for (int i = 0; i < s.n; ++i) NV_Ith_S(s.y, i) = y0[i];
+  if (!s.initialised) {
+    check(CVodeInit(s.mem, &Impl::rhs_trampoline, t0, s.y), "CVodeInit", s.last_error);
+    check(CVodeSVtolerances(s.mem, s.rtol, s.atol), "CVodeSVtolerances", s.last_error);
+    s.nls = SUNNonlinSol_FixedPoint(s.y, 0, s.context);
+    if (!s.nls) throw std::runtime_error("CVODE SUNNonlinSol_FixedPoint failed");
+    check(CVodeSetNonlinearSolver(s.mem, s.nls), "CVodeSetNonlinearSolver", s.last_error);
+    check(CVodeSetUserData(s.mem, impl_.get()), "CVodeSetUserData");
+    check(CVodeSetMaxNumSteps(s.mem, 100000), "CVodeSetMaxNumSteps");
+    s.initialised = true;
+  } else {
+    check(CVodeReInit(s.mem, t0, s.y), "CVodeReInit", s.last_error);
+  }
+  if (n_roots != s.n_roots) {
+    check(CVodeRootInit(s.mem, n_roots, n_roots > 0 ? &Impl::root_trampoline : nullptr),
+          "CVodeRootInit", s.last_error);
+    s.n_roots = n_roots;
+    if (n_roots > 0) check(CVodeSetNoInactiveRootWarn(s.mem), "CVodeSetNoInactiveRootWarn");
+  }
+}
+
+CvodeIntegrator::Step CvodeIntegrator::advance(double t_target, double t_stop, double* y) {
+  Impl& s = *impl_;
+  check(CVodeSetStopTime(s.mem, t_stop), "CVodeSetStopTime", s.last_error);
+  Step step;
+  const int flag = CVode(s.mem, t_target, s.y, &step.t, CV_NORMAL);
+  check(flag, "CVode", s.last_error);
+  for (int i = 0; i < s.n; ++i) y[i] = NV_Ith_S(s.y, i);
+  if (flag == CV_ROOT_RETURN) {
+    step.root = true;
+    step.fired.assign(s.n_roots, 0);
+    check(CVodeGetRootInfo(s.mem, step.fired.data()), "CVodeGetRootInfo");
+  }
+  return step;
+}
+
+long CvodeIntegrator::steps_taken() const {
+  long n = 0;
+  CVodeGetNumSteps(impl_->mem, &n);
+  return n;
+}
+
+}  // namespace vibcon

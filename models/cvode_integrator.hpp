@@ -1,0 +1,42 @@
+// Thin RAII wrapper over SUNDIALS CVODE for the piecewise-smooth phases of the hybrid models:
+// it owns the context, vectors, solver and nonlinear solver, checks every return flag, and
+// turns failures into exceptions that name the call. Each smooth phase is started with its own
+// right-hand side and root functions; the integrator stops at the first root or at t_stop.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vibcon {
+
+class CvodeIntegrator {
+ public:
+  using Rhs = std::function<void(double t, const double* y, double* ydot)>;
+  using Roots = std::function<void(double t, const double* y, double* g)>;
+
+  // n: state size; tolerances: relative, and absolute per component.
+  CvodeIntegrator(int n, double relative_tolerance, std::vector<double> absolute_tolerance);
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  // Begins a smooth phase at (t0, y0) with n_roots root functions.
+  void start(double t0, const double* y0, Rhs rhs, int n_roots, Roots roots);
+
+  struct Step {
+    bool root = false;        // stopped at a root rather than at the target time
+    double t = 0.0;
+    std::vector<int> fired;   // per root function: 0 none, +1 rising, -1 falling
+  };
+  // Integrates toward t_target (never past t_stop); y receives the state reached.
+  Step advance(double t_target, double t_stop, double* y);
+
+  long steps_taken() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vibcon

@@ -1,0 +1,71 @@
+// The common interface of the reduced models: each takes a Scenario and values for its free
+// parameters and returns a Prediction. Each declares its free parameters (name, unit, bounds,
+// default) so that calibration and optimisation drive any model without knowing its insides.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/metrics.hpp"
+#include "core/scenario.hpp"
+
+namespace vibcon {
+
+struct FreeParameter {
+  std::string name;
+  std::string unit;  // "1" for dimensionless
+  std::string description;
+  double lower;
+  double upper;
+  double default_value;
+};
+
+// Values by parameter name; names left out take their defaults.
+using ParameterValues = std::map<std::string, double>;
+
+struct PredictOptions {
+  double relative_tolerance = 1e-8;
+  double absolute_tolerance_scale = 1e-7;  // times the drive amplitude (positions), A omega (velocities)
+  int max_periods = 400;                   // cap when no periodic steady state is reached
+  int min_periods = 4;                     // warm-up before the steady-state test
+  bool record_trajectory = false;
+  int samples_per_period = 100;            // for the trajectory
+  int trajectory_periods = 3;              // last periods kept in the trajectory
+};
+
+// A table of named columns, for trajectories and layer series (written as CSV).
+struct Series {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+struct Prediction {
+  std::string model;
+  double conveying_velocity_m_s = 0.0;  // v_c, eq. (12)
+  FlowState state = FlowState::Stationary;
+  double conveying_rate_per_s = 0.0;    // R_c, eq. (2), through core's throughput relation
+  double vibration_strength = 0.0;      // Gamma
+  double tips_crossed_per_period = 0.0; // net fin tips passed per period (+x positive)
+  double stick_fraction = 1.0;          // fraction of the time at rest relative to the trough
+  int periods_simulated = 0;
+  bool steady = false;                  // a periodic steady state was reached before the cap
+  int steady_period_multiple = 0;       // 1 periodic, 2 period-doubled, ...
+  std::map<std::string, double> extra;  // model-specific outputs (layer v_c, lags, ...)
+  Series trajectory;                    // on request
+};
+
+class Model {
+ public:
+  virtual ~Model() = default;
+  virtual std::string name() const = 0;
+  virtual std::string description() const = 0;
+  virtual std::vector<FreeParameter> parameters() const = 0;
+  // Parameters are resolved with resolve_parameters() by the caller's values.
+  virtual Prediction predict(const Scenario& s, const ParameterValues& values,
+                             const PredictOptions& options) const = 0;
+};
+
+// Defaults filled in; InputError for an unknown name or a value outside the bounds.
+ParameterValues resolve_parameters(const Model& m, const ParameterValues& given);
+
+}  // namespace vibcon

@@ -1,0 +1,53 @@
+// Registration of every reduced model, and parameter resolution shared by all.
+#include "models/registry.hpp"
+
+#include <cmath>
+
+#include "core/input_error.hpp"
+#include "models/single_body.hpp"
+
+namespace vibcon {
+
+const std::vector<std::unique_ptr<Model>>& all_models() {
+  static const std::vector<std::unique_ptr<Model>> models = [] {
+    std::vector<std::unique_ptr<Model>> m;
+    m.push_back(std::make_unique<SingleBodyModel>());
+    return m;
+  }();
+  return models;
+}
+
+std::vector<std::string> model_names() {
+  std::vector<std::string> names;
+  for (const auto& m : all_models()) names.push_back(m->name());
+  return names;
+}
+
+const Model& find_model(const std::string& name) {
+  for (const auto& m : all_models())
+    if (m->name() == name) return *m;
+  std::string known;
+  for (const auto& n : model_names()) known += (known.empty() ? "" : ", ") + n;
+  throw_bad_field("model", "\"" + name + "\"", "must be one of " + known);
+}
+
+ParameterValues resolve_parameters(const Model& m, const ParameterValues& given) {
+  ParameterValues out;
+  const auto params = m.parameters();
+  for (const auto& p : params) out[p.name] = p.default_value;
+  for (const auto& [name, value] : given) {
+    auto it = std::find_if(params.begin(), params.end(),
+                           [&](const FreeParameter& p) { return p.name == name; });
+    if (it == params.end()) {
+      std::string known;
+      for (const auto& p : params) known += (known.empty() ? "" : ", ") + p.name;
+      throw_bad_field(m.name() + " parameter", name,
+                      "unknown; the model's parameters are " + (known.empty() ? "none" : known));
+    }
+    require_in_closed(m.name() + "." + name, value, it->lower, it->upper);
+    out[name] = value;
+  }
+  return out;
+}
+
+}  // namespace vibcon
