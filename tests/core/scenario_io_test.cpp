@@ -1,0 +1,40 @@
+// Scenario files: round trip, strict keys, range errors naming the field.
+#include <catch2/catch.hpp>
+
+#include "core/input_error.hpp"
+#include "core/scenario_io.hpp"
+
+using vibcon::InputError;
+using Catch::Matchers::Contains;
+
+TEST_CASE("the shipped default scenario reads as the paper's set-up") {
+  const auto s = vibcon::read_scenario_file("data/scenarios/paper.toml");
+  CHECK(s.trough.fins.tan_alpha() == 2.0);
+  CHECK(s.drive.frequency_hz() == 40.0);
+  CHECK(s.environment.gravity_m_s2 == 9.8);
+  CHECK(vibcon::scenario_hash(s) == vibcon::scenario_hash(vibcon::paper_scenario()));
+  CHECK(vibcon::read_scenario_file("data/scenarios/moon.toml").environment.gravity_m_s2 == 1.62);
+}
+
+TEST_CASE("scenario TOML round-trips") {
+  auto s = vibcon::read_scenario_text("[drive]\namplitude_mm = 0.25\n[fins]\nprofile = \"smooth\"\n",
+                                      "inline");
+  const auto back = vibcon::read_scenario_text(vibcon::scenario_to_toml(s), "roundtrip");
+  CHECK(vibcon::scenario_hash(back) == vibcon::scenario_hash(s));
+  CHECK(back.trough.fins.is_smooth());
+}
+
+TEST_CASE("misspelled keys and bad values are errors naming the field") {
+  CHECK_THROWS_WITH(vibcon::read_scenario_text("[drive]\namplitud_mm = 0.4\n", "f.toml"),
+                    Contains("drive.amplitud_mm") && Contains("amplitude_mm"));
+  CHECK_THROWS_WITH(vibcon::read_scenario_text("[drive]\namplitude_mm = -1\n", "f.toml"),
+                    Contains("drive.amplitude_mm") && Contains("> 0"));
+  CHECK_THROWS_WITH(vibcon::read_scenario_text("[trough]\nincline_deg = 95\n", "f.toml"),
+                    Contains("trough.incline_deg"));
+  CHECK_THROWS_WITH(vibcon::read_scenario_text("[material]\nrestitution_pw = 1.5\n", "f.toml"),
+                    Contains("material.restitution_pw") && Contains("[0, 1]"));
+  CHECK_THROWS_WITH(vibcon::read_scenario_text("[bogus]\nx = 1\n", "f.toml"), Contains("bogus"));
+  CHECK_THROWS_WITH(vibcon::read_scenario_text("[drive]\nfrequency_hz = nan\n", "f.toml"),
+                    Contains("frequency_hz"));
+  CHECK_THROWS_AS(vibcon::read_scenario_file("/nonexistent/x.toml"), InputError);
+}
