@@ -1,8 +1,10 @@
 # cli: the one `vibcon` executable; thin, every command calls the libraries.
 add_executable(vibcon
   main.cpp
+  model_options.cpp
   predict_command.cpp
+  result_output.cpp
   scenario_options.cpp
-  sweep_command.cpp)
+)
 target_link_libraries(vibcon PRIVATE vibcon_models CLI11::CLI11 OpenMP::OpenMP_CXX)
 install(TARGETS vibcon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,2 +1,8 @@
-add_library(vibcon_models cvode_integrator.cpp)
-target_link_libraries(vibcon_models PUBLIC vibcon_core PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+# models: the reduced-order models, each integrated with SUNDIALS CVODE.
+add_library(vibcon_models
+  contact_path.cpp
+  cvode_integrator.cpp
+  registry.cpp
+  single_body.cpp)
+target_link_libraries(vibcon_models PUBLIC vibcon_core
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)

@@ -26,10 +26,13 @@ struct CvodeIntegrator::Impl {
   SUNNonlinearSolver nls = nullptr;
   void* mem = nullptr;
   double rtol;
+  double max_step;
+  double current_max_step = -1.0;
   Rhs rhs;
   Roots roots;
   int n_roots = -1;
   bool initialised = false;
+  long steps_before = 0;  // steps of the phases finished before the current one
   std::string last_error;
 
   static int rhs_trampoline(double t, N_Vector y, N_Vector ydot, void* data) {
@@ -49,12 +52,13 @@ struct CvodeIntegrator::Impl {
 };
 
 CvodeIntegrator::CvodeIntegrator(int n, double relative_tolerance,
-                                 std::vector<double> absolute_tolerance)
+                                 std::vector<double> absolute_tolerance, double max_step)
     : impl_(std::make_unique<Impl>()) {
   if (static_cast<int>(absolute_tolerance.size()) != n)
     throw std::invalid_argument("CvodeIntegrator: one absolute tolerance per component");
   impl_->n = n;
   impl_->rtol = relative_tolerance;
+  impl_->max_step = max_step;
   impl_->y = N_VNew_Serial(n, impl_->context);
   impl_->atol = N_VNew_Serial(n, impl_->context);
   if (!impl_->y || !impl_->atol) throw std::runtime_error("CVODE N_VNew_Serial failed");
@@ -74,7 +78,8 @@ CvodeIntegrator::~CvodeIntegrator() {
   if (impl_->atol) N_VDestroy(impl_->atol);
 }
 
-void CvodeIntegrator::start(double t0, const double* y0, Rhs rhs, int n_roots, Roots roots) {
+void CvodeIntegrator::start(double t0, const double* y0, Rhs rhs, int n_roots, Roots roots,
+                            std::vector<int> root_direction, double max_step) {
   Impl& s = *impl_;
   s.rhs = std::move(rhs);
   s.roots = std::move(roots);
@@ -89,6 +94,9 @@ void CvodeIntegrator::start(double t0, const double* y0, Rhs rhs, int n_roots, R
     check(CVodeSetMaxNumSteps(s.mem, 100000), "CVodeSetMaxNumSteps");
     s.initialised = true;
   } else {
+    long n = 0;
+    CVodeGetNumSteps(s.mem, &n);
+    s.steps_before += n;
     check(CVodeReInit(s.mem, t0, s.y), "CVodeReInit", s.last_error);
   }
   if (n_roots != s.n_roots) {
@@ -96,6 +104,17 @@ void CvodeIntegrator::start(double t0, const double* y0, Rhs rhs, int n_roots, R
           "CVodeRootInit", s.last_error);
     s.n_roots = n_roots;
     if (n_roots > 0) check(CVodeSetNoInactiveRootWarn(s.mem), "CVodeSetNoInactiveRootWarn");
+  }
+  const double step_bound = max_step > 0.0 ? max_step : s.max_step;
+  if (step_bound != s.current_max_step) {
+    check(CVodeSetMaxStep(s.mem, step_bound), "CVodeSetMaxStep");
+    s.current_max_step = step_bound;
+  }
+  if (n_roots > 0) {
+    if (root_direction.empty()) root_direction.assign(n_roots, 0);
+    if (static_cast<int>(root_direction.size()) != n_roots)
+      throw std::invalid_argument("CvodeIntegrator: one root direction per root function");
+    check(CVodeSetRootDirection(s.mem, root_direction.data()), "CVodeSetRootDirection");
   }
 }
 
@@ -117,7 +136,7 @@ CvodeIntegrator::Step CvodeIntegrator::advance(double t_target, double t_stop, d
 long CvodeIntegrator::steps_taken() const {
   long n = 0;
   CVodeGetNumSteps(impl_->mem, &n);
-  return n;
+  return impl_->steps_before + n;
 }
 
 }  // namespace vibcon

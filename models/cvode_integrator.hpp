@@ -16,13 +16,19 @@ class CvodeIntegrator {
   using Roots = std::function<void(double t, const double* y, double* g)>;
 
   // n: state size; tolerances: relative, and absolute per component.
-  CvodeIntegrator(int n, double relative_tolerance, std::vector<double> absolute_tolerance);
+  // max_step bounds the step so that a root function that rises and falls again within one
+  // step (a short slip window while the state itself is constant) is not stepped over.
+  CvodeIntegrator(int n, double relative_tolerance, std::vector<double> absolute_tolerance,
+                  double max_step);
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  // Begins a smooth phase at (t0, y0) with n_roots root functions.
-  void start(double t0, const double* y0, Rhs rhs, int n_roots, Roots roots);
+  // Begins a smooth phase at (t0, y0) with n_roots root functions; root_direction, when given,
+  // holds per root +1 (report rising crossings only), -1 (falling only) or 0 (both).
+  // max_step, when > 0, replaces the constructor's bound for this phase.
+  void start(double t0, const double* y0, Rhs rhs, int n_roots, Roots roots,
+             std::vector<int> root_direction = {}, double max_step = 0.0);
 
   struct Step {
     bool root = false;        // stopped at a root rather than at the target time
@@ -32,6 +38,7 @@ class CvodeIntegrator {
   // Integrates toward t_target (never past t_stop); y receives the state reached.
   Step advance(double t_target, double t_stop, double* y);
 
+  // Steps over all phases since construction.
   long steps_taken() const;
 
  private:

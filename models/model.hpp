@@ -42,14 +42,17 @@ struct Series {
 struct Prediction {
   std::string model;
   double conveying_velocity_m_s = 0.0;  // v_c, eq. (12)
+  double period_spread_m_s = 0.0;       // standard deviation of the per-period v_c
+  double standard_error_m_s = 0.0;      // of v_c, from block means (0 for a periodic orbit)
   FlowState state = FlowState::Stationary;
   double conveying_rate_per_s = 0.0;    // R_c, eq. (2), through core's throughput relation
   double vibration_strength = 0.0;      // Gamma
   double tips_crossed_per_period = 0.0; // net fin tips passed per period (+x positive)
   double stick_fraction = 1.0;          // fraction of the time at rest relative to the trough
   int periods_simulated = 0;
-  bool steady = false;                  // a periodic steady state was reached before the cap
-  int steady_period_multiple = 0;       // 1 periodic, 2 period-doubled, ...
+  bool steady = false;                  // a periodic orbit, or a converged long-run mean
+  int steady_period_multiple = 0;       // 1 periodic, 2 period-doubled, ...; 0 not periodic
+  bool confined = false;                // never left its fin valley in the measured window
   std::map<std::string, double> extra;  // model-specific outputs (layer v_c, lags, ...)
   Series trajectory;                    // on request
 };

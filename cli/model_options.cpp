@@ -1,0 +1,42 @@
+// Model selection from the command line.
+#include "cli/model_options.hpp"
+
+#include <cmath>
+
+#include "core/input_error.hpp"
+#include "models/registry.hpp"
+
+namespace vibcon::cli {
+
+void add_model_options(CLI::App& cmd, ModelOptions& o) {
+  std::string names;
+  for (const auto& n : model_names()) names += (names.empty() ? "" : ", ") + n;
+  cmd.add_option("-m,--model", o.model, "Reduced model: " + names)->capture_default_str();
+  cmd.add_option("-p,--param", o.params,
+                 "Model parameter override NAME=VALUE (repeatable; see `vibcon models`)");
+}
+
+const Model& chosen_model(const ModelOptions& o) { return find_model(o.model); }
+
+ParameterValues chosen_parameters(const ModelOptions& o, const Model& model) {
+  ParameterValues given;
+  for (const auto& item : o.params) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--param " + item + ": expected NAME=VALUE");
+    const std::string name = item.substr(0, eq), text = item.substr(eq + 1);
+    size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != text.size() || text.empty() || !std::isfinite(value))
+      throw InputError("--param " + name + " = " + text + ": must be a finite number");
+    given[name] = value;
+  }
+  return resolve_parameters(model, given);
+}
+
+}  // namespace vibcon::cli

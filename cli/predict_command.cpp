@@ -1,0 +1,108 @@
+// `vibcon predict`: one operating point through one reduced model; a table for people,
+// --json for scripts, --trajectory for the time series.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/model_options.hpp"
+#include "cli/result_output.hpp"
+#include "cli/scenario_options.hpp"
+#include "core/provenance.hpp"
+#include "core/scenario_io.hpp"
+#include "core/units.hpp"
+
+namespace vibcon::cli {
+
+namespace {
+
+struct PredictOptionsCli {
+  ScenarioOptions scenario;
+  ModelOptions model;
+  bool json = false;
+  std::string trajectory_csv;
+  double tolerance = 1e-8;
+  int max_periods = 400;
+};
+
+void print_table(const Scenario& s, const Prediction& p, double wall_ms) {
+  const FinProfile& f = s.trough.fins;
+  std::printf("vibcon predict: %s model, scenario %s\n", p.model.c_str(), s.name.c_str());
+  std::printf("  drive     A = %.4g mm, f = %.4g Hz, Gamma = %.3f\n",
+              units::m_to_mm(s.drive.amplitude_m()), s.drive.frequency_hz(), p.vibration_strength);
+  if (f.is_smooth())
+    std::printf("  trough    theta = %.3g deg, smooth floor\n", units::rad_to_deg(s.trough.incline_rad));
+  else
+    std::printf("  trough    theta = %.3g deg, fins tan(alpha) = %.3g, tan(beta) = %.3g, h_F = %.3g mm "
+                "(pitch %.3g mm)\n",
+                units::rad_to_deg(s.trough.incline_rad), f.tan_alpha(), f.tan_beta(),
+                units::m_to_mm(f.height_m()), units::m_to_mm(f.pitch_m()));
+  std::printf("  gravity   %.3g m/s2 (%s)\n", s.gravity(), s.environment.planet.c_str());
+  std::printf("  v_c       %+.4f mm/s", units::m_to_mm(p.conveying_velocity_m_s));
+  if (p.standard_error_m_s > 0.0)
+    std::printf(" +- %.4f (standard error; period-to-period spread %.3f)",
+                units::m_to_mm(p.standard_error_m_s), units::m_to_mm(p.period_spread_m_s));
+  std::printf("\n");
+  std::printf("  state     %d (%s)\n", state_number(p.state), state_description(p.state).c_str());
+  std::printf("  R_c       %.4f 1/s\n", p.conveying_rate_per_s);
+  if (!f.is_smooth()) std::printf("  fin tips  %+.3f crossed per period\n", p.tips_crossed_per_period);
+  std::printf("  at rest   %.1f %% of the time\n", 100.0 * p.stick_fraction);
+  for (const auto& [k, v] : p.extra) std::printf("  %-9s %.6g\n", k.c_str(), v);
+  if (p.confined) std::printf("  motion    confined to one fin valley\n");
+  if (p.steady_period_multiple > 0)
+    std::printf("  steady    periodic orbit after %d periods (repeats every %d)\n",
+                p.periods_simulated, p.steady_period_multiple);
+  else if (p.steady)
+    std::printf("  steady    no periodic orbit; long-run mean converged over %d periods\n",
+                p.periods_simulated);
+  else
+    std::printf("  steady    NOT converged in %d periods (raise --max-periods)\n",
+                p.periods_simulated);
+  std::printf("  time      %.2f ms\n", wall_ms);
+}
+
+void run(const PredictOptionsCli& o) {
+  const Scenario s = build_scenario(o.scenario);
+  const Model& model = chosen_model(o.model);
+  const ParameterValues params = chosen_parameters(o.model, model);
+  PredictOptions po;
+  po.relative_tolerance = o.tolerance;
+  po.max_periods = o.max_periods;
+  po.record_trajectory = !o.trajectory_csv.empty();
+  const auto t0 = std::chrono::steady_clock::now();
+  const Prediction p = model.predict(s, params, po);
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!o.trajectory_csv.empty()) write_series_csv(o.trajectory_csv, p.trajectory, s);
+  if (o.json) {
+    nlohmann::json j = prediction_to_json(p);
+    j["wall_time_ms"] = wall_ms;
+    j["parameters"] = params;
+    j["scenario"] = scenario_to_json(s);
+    j["provenance"] = provenance(s, 0);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_table(s, p, wall_ms);
+  }
+}
+
+}  // namespace
+
+void register_predict_command(CLI::App& app) {
+  auto opts = std::make_shared<PredictOptionsCli>();
+  CLI::App* cmd = app.add_subcommand("predict", "Predict v_c, flow state and R_c at one operating point");
+  add_scenario_options(*cmd, opts->scenario);
+  add_model_options(*cmd, opts->model);
+  cmd->add_flag("--json", opts->json, "Print the result as JSON (with provenance)");
+  cmd->add_option("--trajectory", opts->trajectory_csv,
+                  "Write the last periods of the trajectory to this CSV file");
+  cmd->add_option("--tolerance", opts->tolerance, "CVODE relative tolerance, in (0, 1e-3]")
+      ->capture_default_str()->check(CLI::Range(1e-14, 1e-3));
+  cmd->add_option("--max-periods", opts->max_periods,
+                  "Cap on simulated periods without a steady state, in [4, 100000]")
+      ->capture_default_str()->check(CLI::Range(4, 100000));
+  cmd->callback([opts] { run(*opts); });
+}
+
+}  // namespace vibcon::cli
