@@ -11,6 +11,7 @@
 #include "cli/scenario_options.hpp"
 #include "core/provenance.hpp"
 #include "core/scenario_io.hpp"
+#include "core/text_file.hpp"
 #include "core/units.hpp"
 
 namespace vibcon::cli {
@@ -63,6 +64,7 @@ void print_table(const Scenario& s, const Prediction& p, double wall_ms) {
 }
 
 void run(const PredictOptionsCli& o) {
+  if (!o.trajectory_csv.empty()) require_writable_output("--trajectory", o.trajectory_csv);
   const Scenario s = build_scenario(o.scenario);
   const Model& model = chosen_model(o.model);
   const ParameterValues params = chosen_parameters(o.model, model);

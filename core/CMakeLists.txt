@@ -1,12 +1,14 @@
 # core: the problem description shared by every model, the DEM and the exporters.
 add_library(vibcon_core
   data_paths.cpp
+  design_variables.cpp
   drive.cpp
   environment.cpp
   fin_profile.cpp
   input_error.cpp
   material.cpp
   metrics.cpp
+  progress.cpp
   provenance.cpp
   scenario.cpp
   scenario_io.cpp

@@ -43,6 +43,19 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
+void require_writable_output(const std::string& option, const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError(option + " = " + path.string() + ": folder " + dir.string() +
+                     " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError(option + " = " + path.string() + ": folder " + dir.string() +
+                     " is not writable");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(option + " = " + path.string() + ": is a folder, not a file");
+}
+
 void write_file_atomically(const std::filesystem::path& target, const std::string& content) {
   AtomicFile f(target);
   f.stream() << content;

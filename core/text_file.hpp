@@ -30,6 +30,10 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Checks, before any work is done, that `path` can be created: its folder exists and is
+// writable. InputError naming the option otherwise.
+void require_writable_output(const std::string& option, const std::filesystem::path& path);
+
 // Convenience: the whole content in one atomic write.
 void write_file_atomically(const std::filesystem::path& target, const std::string& content);
 

@@ -3,6 +3,7 @@ add_library(vibcon_models
   contact_path.cpp
   cvode_integrator.cpp
   registry.cpp
-  single_body.cpp)
+  single_body.cpp
+  sweep.cpp)
 target_link_libraries(vibcon_models PUBLIC vibcon_core
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared OpenMP::OpenMP_CXX)

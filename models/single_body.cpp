@@ -66,6 +66,7 @@ class Simulation {
         gz_(s.gravity_normal()),
         v_scale_(s.drive.amplitude_m() * s.drive.omega()),
         v_eps_(1e-3 * v_scale_),
+        force_eps_(1e-8 * s.gravity()),
         landing_gap_(1e-8 * s.drive.amplitude_m()),
         cvode_(4, o.relative_tolerance, tolerances(s, o), s.drive.period_s() / 16.0) {
     // Start at rest in the valley of period 0 (the corner of the offset path).
@@ -90,6 +91,10 @@ class Simulation {
   void enter_contact(const PathSegment& seg, double s, double u, double t);
   void enter_corner(long period, Eigen::Vector2d v, double t);
   void corner_at_rest(long period, double t);
+  // Slide from rest at arc length s in the given direction (+1 toward +x).
+  void start_slide(const PathSegment& seg, double s, double direction, double t);
+  // At rest at arc length s, without re-testing the friction limit.
+  void rest_at(const PathSegment& seg, double s, double t);
   void start_phase(double t);
   void impact_on_path(const PathSegment& seg, double s, Eigen::Vector2d v, double t);
   Eigen::Vector2d impact(Eigen::Vector2d v, const Eigen::Vector2d& n) const;
@@ -114,6 +119,9 @@ class Simulation {
   PredictOptions options_;
   double gx_, gz_;
   double v_scale_, v_eps_;
+  // Friction demand within this of the limit counts as holding: at a located stick/slip root
+  // the excess is round-off, and deciding on its sign would switch back and forth forever.
+  double force_eps_;
   // The landing root fires this far below the contact path, so that a flight that starts on the
   // path (after a lift-off or a rebound, up to round-off below it) starts with a positive gap.
   double landing_gap_;
@@ -125,6 +133,7 @@ class Simulation {
   double sign_ = 0.0;   // sliding direction
   double y_[4] = {0, 0, 0, 0};
   double t_ = 0.0;
+  double phase_start_ = 0.0;
   long events_ = 0;
 };
 
@@ -183,11 +192,10 @@ void Simulation::enter_contact(const PathSegment& seg, double s, double u, doubl
   } else {
     const double ft = force(t).dot(seg.tangent(s));
     const double n = normal_force(seg, s, 0.0, t);
-    if (std::abs(ft) <= mu_ * n) {
+    if (std::abs(ft) <= mu_ * n + force_eps_) {
       mode_ = Mode::Stick;
     } else {
-      mode_ = Mode::Slide;
-      sign_ = ft > 0.0 ? 1.0 : -1.0;
+      return start_slide(seg, s, ft > 0.0 ? 1.0 : -1.0, t);
     }
   }
   start_phase(t);
@@ -220,19 +228,39 @@ void Simulation::corner_at_rest(long k, double t) {
   const double ng = -f.dot(gentle.normal(0.0)), ns = -f.dot(steep.normal(0.0));
   const Eigen::Vector2d corner = gentle.position(0.0);
   if (-ng > 0.0 && -ns > 0.0) return enter_flight(corner, Eigen::Vector2d::Zero(), t);
-  if (ng > 0.0 && f.dot(gentle.tangent(0.0)) > mu_ * ng) {
-    seg_ = gentle; mode_ = Mode::Slide; sign_ = 1.0;
-    y_[0] = 0.0; y_[1] = 0.0;
-    return start_phase(t);
-  }
-  if (ns > 0.0 && -f.dot(steep.tangent(0.0)) > mu_ * ns) {
-    seg_ = steep; mode_ = Mode::Slide; sign_ = -1.0;
-    y_[0] = steep.length; y_[1] = 0.0;
-    return start_phase(t);
-  }
+  if (ng > 0.0 && f.dot(gentle.tangent(0.0)) > mu_ * ng + force_eps_)
+    return start_slide(gentle, 0.0, 1.0, t);
+  if (ns > 0.0 && -f.dot(steep.tangent(0.0)) > mu_ * ns + force_eps_)
+    return start_slide(steep, steep.length, -1.0, t);
   mode_ = Mode::CornerStick;
   corner_period_ = k;
   y_[0] = y_[1] = y_[2] = y_[3] = 0.0;
+  start_phase(t);
+}
+
+void Simulation::start_slide(const PathSegment& seg, double s, double direction, double t) {
+  seg_ = seg;
+  // A start from rest needs a net push along `direction`; a marginal one (a tangency of the
+  // friction limit, where the excess is round-off) stays at rest, so that the Coulomb term's
+  // fixed sign can never point along the motion.
+  const double push = direction * (force(t).dot(seg.tangent(s)) -
+                                   direction * mu_ * normal_force(seg, s, 0.0, t));
+  if (push <= 0.5 * force_eps_) return rest_at(seg, s, t);
+  mode_ = Mode::Slide;
+  sign_ = direction;
+  y_[0] = s; y_[1] = y_[2] = y_[3] = 0.0;
+  start_phase(t);
+}
+
+void Simulation::rest_at(const PathSegment& seg, double s, double t) {
+  const bool at_corner =
+      (s <= 1e-15 && path_.junction_after(path_.previous(seg)) == Junction::ConcaveCorner) ||
+      (s >= seg.length - 1e-15 && path_.junction_after(seg) == Junction::ConcaveCorner);
+  seg_ = seg;
+  mode_ = at_corner ? Mode::CornerStick : Mode::Stick;
+  corner_period_ = seg.period;
+  y_[0] = at_corner ? 0.0 : s;
+  y_[1] = y_[2] = y_[3] = 0.0;
   start_phase(t);
 }
 
@@ -245,6 +273,7 @@ void Simulation::impact_on_path(const PathSegment& seg, double s, Eigen::Vector2
 
 void Simulation::start_phase(double t) {
   t_ = t;
+  phase_start_ = t;
   if (++events_ > 200000L + 2000L * options_.max_periods)
     throw std::runtime_error("single-body: too many events (chattering contact) at t = " +
                              std::to_string(t) + " s");
@@ -277,7 +306,8 @@ void Simulation::start_phase(double t) {
             g[1] = normal_force(seg_, y[0], y[1], tt);
             g[2] = y[0];
             g[3] = y[0] - seg_.length;
-          });
+          },
+          {sign_ > 0.0 ? -1 : 1, -1, -1, 1});
       break;
     case Mode::Stick:
       cvode_.start(
@@ -286,11 +316,11 @@ void Simulation::start_phase(double t) {
             const Eigen::Vector2d f = force(tt);
             const double n = normal_force(seg_, y[0], 0.0, tt);
             const double ft = f.dot(seg_.tangent(y[0]));
-            g[0] = ft - mu_ * n;
-            g[1] = -ft - mu_ * n;
+            g[0] = ft - mu_ * n - force_eps_;
+            g[1] = -ft - mu_ * n - force_eps_;
             g[2] = n;
           },
-          {}, stick_max_step());
+          {1, 1, -1}, stick_max_step());
       break;
     case Mode::CornerStick:
       cvode_.start(
@@ -300,11 +330,11 @@ void Simulation::start_phase(double t) {
             const PathSegment ge = path_.segment(corner_period_, PathPiece::GentleLine);
             const Eigen::Vector2d f = force(tt);
             const double ng = -f.dot(ge.normal(0.0)), ns = -f.dot(st.normal(0.0));
-            g[0] = f.dot(ge.tangent(0.0)) - mu_ * ng;
-            g[1] = -f.dot(st.tangent(0.0)) - mu_ * ns;
+            g[0] = f.dot(ge.tangent(0.0)) - mu_ * ng - force_eps_;
+            g[1] = -f.dot(st.tangent(0.0)) - mu_ * ns - force_eps_;
             g[2] = std::min(-ng, -ns);
           },
-          {}, stick_max_step());
+          {1, 1, 1}, stick_max_step());
       break;
   }
 }
@@ -346,11 +376,29 @@ void Simulation::handle_roots(const CvodeIntegrator::Step& step) {
       if (r[3] != 0 && y_[1] > 0.0) return reach_segment_end(t, true);
       if (r[2] != 0 && y_[1] < 0.0) return reach_segment_end(t, false);
       if (r[1] != 0) return enter_flight(seg_.position(y_[0]), velocity(), t);
-      if (r[0] != 0) return enter_contact(seg_, y_[0], 0.0, t);
+      if (r[0] != 0) {
+        // A slide that stops the instant it starts was a marginal slip below the integrator's
+        // resolution (a tangency of the friction limit): the body stays at rest.
+        if (t - phase_start_ <= 1e-9 * drive_.period_s()) return rest_at(seg_, y_[0], t);
+        return enter_contact(seg_, y_[0], 0.0, t);
+      }
       return enter_contact(seg_, y_[0], y_[1], t);
     }
-    case Mode::Stick: return enter_contact(seg_, y_[0], 0.0, t);
-    case Mode::CornerStick: return corner_at_rest(corner_period_, t);
+    case Mode::Stick:
+      // The root that fired decides: re-testing the friction limit at the root would read
+      // round-off and could keep the body stuck past its slip point.
+      if (r[2] != 0) return enter_flight(seg_.position(y_[0]), Eigen::Vector2d::Zero(), t);
+      if (r[0] > 0) return start_slide(seg_, y_[0], 1.0, t);
+      if (r[1] > 0) return start_slide(seg_, y_[0], -1.0, t);
+      return enter_contact(seg_, y_[0], 0.0, t);
+    case Mode::CornerStick: {
+      const PathSegment gentle = path_.segment(corner_period_, PathPiece::GentleLine);
+      const PathSegment steep = path_.segment(corner_period_, PathPiece::SteepLine);
+      if (r[2] > 0) return enter_flight(gentle.position(0.0), Eigen::Vector2d::Zero(), t);
+      if (r[0] > 0) return start_slide(gentle, 0.0, 1.0, t);
+      if (r[1] > 0) return start_slide(steep, steep.length, -1.0, t);
+      return corner_at_rest(corner_period_, t);
+    }
   }
 }
 
@@ -411,8 +459,10 @@ Prediction Simulation::run() {
     return m;
   };
   auto same = [&](const PeriodMark& a, const PeriodMark& b) {
-    const double xt = 1e-6 * std::max(pitch, drive_.amplitude_m());
-    const double vt = 1e-5 * v_scale_;
+    // Ten times the integration tolerances: tighter would miss orbits that are periodic to
+    // the solver's accuracy, looser would stop inside a decaying transient.
+    const double xt = 10.0 * options_.absolute_tolerance_scale * drive_.amplitude_m();
+    const double vt = 10.0 * options_.absolute_tolerance_scale * v_scale_;
     double dx = std::abs(a.phase_x - b.phase_x);
     if (pitch > 0.0) dx = std::min(dx, pitch - dx);
     return a.mode == b.mode && dx < xt && std::abs(a.vx - b.vx) < vt && std::abs(a.vz - b.vz) < vt;

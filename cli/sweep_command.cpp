@@ -1,0 +1,239 @@
+// `vibcon sweep`: a grid over amplitude, frequency, inclination and fin geometry through one
+// model, in parallel, to CSV with provenance, plus a plot (a v_c or R_c map like the paper's
+// Fig. 9 for two varying axes, a line plot for one).
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/gnuplot.hpp"
+#include "cli/model_options.hpp"
+#include "cli/scenario_options.hpp"
+#include "core/data_paths.hpp"
+#include "core/design_variables.hpp"
+#include "core/input_error.hpp"
+#include "core/progress.hpp"
+#include "core/provenance.hpp"
+#include "core/text_file.hpp"
+#include "core/toml_reader.hpp"
+#include "core/units.hpp"
+#include "models/sweep.hpp"
+
+namespace vibcon::cli {
+
+namespace {
+
+struct SweepOptionsCli {
+  ScenarioOptions scenario;
+  ModelOptions model;
+  std::string preset;
+  std::map<std::string, std::string> axis_text;  // design variable -> values text
+  std::string output = "sweep.csv";
+  std::string plot_prefix;
+  bool no_plot = false;
+  std::string plot_metric = "v_c";
+  int threads = 0;
+  int max_periods = 300;
+  bool quiet = false;
+};
+
+const std::vector<std::pair<std::string, std::string>>& axis_flags() {
+  static const std::vector<std::pair<std::string, std::string>> flags = {
+      {"amplitude_mm", "--amplitudes-mm"}, {"frequency_hz", "--frequencies-hz"},
+      {"incline_deg", "--inclines-deg"},   {"tan_alpha", "--tan-alphas"},
+      {"tan_beta", "--tan-betas"},         {"fin_height_mm", "--fin-heights-mm"}};
+  return flags;
+}
+
+std::vector<SweepAxis> build_axes(const SweepOptionsCli& o) {
+  std::map<std::string, std::string> text;
+  if (!o.preset.empty()) {
+    const auto path = data_file("sweeps/" + o.preset + ".toml").string();
+    TomlTable t(parse_toml_file(path), path, "");
+    t.string("description", "");
+    for (const auto& [var, flag] : axis_flags())
+      if (t.has(var)) text[var] = t.string(var, "");
+    t.reject_unknown_keys();
+  }
+  for (const auto& [var, values] : o.axis_text) text[var] = values;  // flags override a preset
+  std::vector<SweepAxis> axes;
+  for (const auto& [var, flag] : axis_flags())  // fixed axis order: A, f, theta, fins
+    if (text.count(var)) axes.push_back({var, parse_axis_values(flag, text.at(var))});
+  if (axes.empty())
+    throw InputError("sweep: give at least one axis (e.g. --amplitudes-mm 0.1:1.0:0.1) or --preset");
+  return axes;
+}
+
+void write_csv(const std::string& path, const std::vector<SweepAxis>& axes,
+               const std::vector<SweepPoint>& points, const std::vector<Prediction>& preds,
+               const Scenario& base, const std::string& model, const std::string& preset) {
+  AtomicFile f(path);
+  auto& out = f.stream();
+  auto prov = provenance(base, 0);
+  prov["model"] = model;
+  if (!preset.empty()) prov["preset"] = preset;
+  for (const auto& [k, v] : prov.items())
+    out << "# " << k << ": " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
+  for (const auto& a : axes) out << a.variable << ",";
+  out << "gamma,v_c_mm_s,standard_error_mm_s,period_spread_mm_s,flow_state,r_c_per_s,"
+         "tips_per_period,steady,periods\n";
+  out << std::setprecision(8);
+  for (size_t i = 0; i < points.size(); ++i) {
+    for (double v : points[i].values) out << v << ",";
+    const Prediction& p = preds[i];
+    out << p.vibration_strength << "," << units::m_to_mm(p.conveying_velocity_m_s) << ","
+        << units::m_to_mm(p.standard_error_m_s) << "," << units::m_to_mm(p.period_spread_m_s)
+        << "," << state_number(p.state) << "," << p.conveying_rate_per_s << ","
+        << p.tips_crossed_per_period << "," << (p.steady ? 1 : 0) << "," << p.periods_simulated
+        << "\n";
+  }
+  f.commit();
+}
+
+std::string axis_label(const std::string& var) {
+  if (var == "amplitude_mm") return "amplitude A [mm]";
+  if (var == "frequency_hz") return "frequency f [Hz]";
+  if (var == "incline_deg") return "inclination theta [deg]";
+  if (var == "fin_height_mm") return "fin height h_F [mm]";
+  return var;
+}
+
+// Column numbers in the CSV (1-based for gnuplot).
+std::string plot_script(const std::vector<SweepAxis>& axes, const std::string& csv,
+                        const std::string& metric, const std::string& title) {
+  std::vector<const SweepAxis*> varying;
+  for (const auto& a : axes)
+    if (a.values.size() > 1) varying.push_back(&a);
+  const int n_axes = static_cast<int>(axes.size());
+  const int col_vc = n_axes + 2, col_se = n_axes + 3, col_rc = n_axes + 6;
+  const int col = metric == "R_c" ? col_rc : col_vc;
+  const std::string zlabel = metric == "R_c" ? "R_c [1/s]" : "v_c [mm/s]";
+  auto column_of = [&](const SweepAxis* a) { return static_cast<int>(a - axes.data()) + 1; };
+  std::string s = "set datafile separator ','\nset title \"" + title + "\" noenhanced\n";
+  s += "set key off\nset grid\n";
+  if (varying.size() == 1) {
+    const int cx = column_of(varying[0]);
+    s += "set xlabel '" + axis_label(varying[0]->variable) + "' noenhanced\nset ylabel '" +
+         zlabel + "' noenhanced\nset xzeroaxis lt -1\n";
+    if (metric == "R_c")
+      s += "plot '" + csv + "' using " + std::to_string(cx) + ":" + std::to_string(col) +
+           " with linespoints lw 2 pt 7\n";
+    else
+      s += "plot '" + csv + "' using " + std::to_string(cx) + ":" + std::to_string(col) + ":" +
+           std::to_string(col_se) + " with yerrorlines lw 2 pt 7\n";
+  } else {
+    // x: the first varying axis, y: the second; a heat map with the zero contour.
+    const int cx = column_of(varying[0]), cy = column_of(varying[1]);
+    s += "set xlabel '" + axis_label(varying[0]->variable) + "' noenhanced\nset ylabel '" +
+         axis_label(varying[1]->variable) + "' noenhanced\nset cblabel '" + zlabel +
+         "' noenhanced\n";
+    // One filled cell per grid point, half the smallest spacing wide, coloured by the metric on
+    // a blue-white-red scale centred on zero (blue: State 2 direction, red: conveyed).
+    auto half_gap = [](const SweepAxis* a) {
+      double g = 0.0;
+      for (size_t i = 1; i < a->values.size(); ++i) {
+        const double d = std::abs(a->values[i] - a->values[i - 1]);
+        if (d > 0.0 && (g == 0.0 || d < g)) g = d;
+      }
+      return std::to_string(0.5 * g);
+    };
+    s += "set palette defined (-1 'blue', 0 'white', 1 'red')\n";
+    s += "stats '" + csv + "' using " + std::to_string(col) + " nooutput\n";
+    s += "m = (abs(STATS_min) > abs(STATS_max) ? abs(STATS_min) : abs(STATS_max))\n";
+    s += "if (m == 0) m = 1\nset cbrange [-m:m]\nset style fill solid 1.0 noborder\n";
+    s += "plot '" + csv + "' using " + std::to_string(cx) + ":" + std::to_string(cy) + ":(" +
+         half_gap(varying[0]) + "):(" + half_gap(varying[1]) + "):" + std::to_string(col) +
+         " with boxxyerror lc palette\n";
+  }
+  return s;
+}
+
+void run(const SweepOptionsCli& o) {
+  require_writable_output("--output", o.output);
+  if (!o.plot_prefix.empty()) require_writable_output("--plot", o.plot_prefix + ".png");
+  const Scenario base = build_scenario(o.scenario);
+  const Model& model = chosen_model(o.model);
+  const ParameterValues params = chosen_parameters(o.model, model);
+  const std::vector<SweepAxis> axes = build_axes(o);
+  const std::vector<SweepPoint> points = expand_grid(base, axes);
+  size_t varying = 0;
+  for (const auto& a : axes) varying += a.values.size() > 1;
+  const bool plot = !o.no_plot && varying >= 1 && varying <= 2;
+  if (plot) require_gnuplot();
+  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+
+  PredictOptions po;
+  po.max_periods = o.max_periods;
+  Progress progress(static_cast<double>(points.size()), "sweep", o.quiet);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto preds = run_sweep(model, params, points, po, threads,
+                               [&](size_t done) { progress.update(static_cast<double>(done)); });
+  progress.finish();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  write_csv(o.output, axes, points, preds, base, model.name(), o.preset);
+  std::string plot_note;
+  if (plot) {
+    std::string prefix = o.plot_prefix;
+    if (prefix.empty()) prefix = std::filesystem::path(o.output).replace_extension("").string();
+    const std::string title = "vibcon sweep: " + model.name() + " model, " + base.name +
+                              (o.preset.empty() ? "" : " (" + o.preset + ")");
+    const auto files = render_plot(prefix, plot_script(axes, o.output, o.plot_metric, title));
+    plot_note = files.png + ", " + files.svg;
+  }
+  int states[4] = {0, 0, 0, 0};
+  size_t best = 0, unsteady = 0;
+  for (size_t i = 0; i < preds.size(); ++i) {
+    ++states[state_number(preds[i].state)];
+    if (preds[i].conveying_velocity_m_s > preds[best].conveying_velocity_m_s) best = i;
+    unsteady += !preds[i].steady;
+  }
+  std::printf("vibcon sweep: %zu points, %s model, %.3f s on %d threads (%.2f ms a point)\n",
+              points.size(), model.name().c_str(), wall_s, threads,
+              1e3 * wall_s * threads / static_cast<double>(points.size()));
+  std::printf("  states    1: %d, 2: %d, 3: %d%s\n", states[1], states[2], states[3],
+              unsteady ? (", " + std::to_string(unsteady) + " not converged").c_str() : "");
+  std::printf("  fastest   v_c = %+.3f mm/s at", units::m_to_mm(preds[best].conveying_velocity_m_s));
+  for (size_t a = 0; a < axes.size(); ++a)
+    std::printf(" %s = %g", axes[a].variable.c_str(), points[best].values[a]);
+  std::printf("\n  wrote     %s%s%s\n", o.output.c_str(), plot_note.empty() ? "" : ", ",
+              plot_note.c_str());
+}
+
+}  // namespace
+
+void register_sweep_command(CLI::App& app) {
+  auto opts = std::make_shared<SweepOptionsCli>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "Predict over a grid of A, f, theta and fin geometry; CSV and a plot");
+  add_scenario_options(*cmd, opts->scenario);
+  add_model_options(*cmd, opts->model);
+  cmd->add_option("--preset", opts->preset,
+                  "Grid of the paper's Table 1: table1-no1 (A series), table1-no2 (f series), "
+                  "table1-no3 (A x f map), table1-no4 (theta series)");
+  for (const auto& [var, flag] : axis_flags()) {
+    const std::string var_copy = var;
+    cmd->add_option_function<std::string>(
+        flag, [opts, var_copy](const std::string& v) { opts->axis_text[var_copy] = v; },
+        "Values of " + var + ": start:stop:step, a,b,c or one value");
+  }
+  cmd->add_option("-o,--output", opts->output, "CSV file to write")->capture_default_str();
+  cmd->add_option("--plot", opts->plot_prefix, "Plot file prefix (default: the CSV name)");
+  cmd->add_flag("--no-plot", opts->no_plot, "Do not plot");
+  cmd->add_option("--plot-metric", opts->plot_metric, "Plotted quantity: v_c or R_c")
+      ->check(CLI::IsMember({"v_c", "R_c"}))->capture_default_str();
+  cmd->add_option("-j,--threads", opts->threads, "Threads (default: all cores)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--max-periods", opts->max_periods,
+                  "Cap on periods per point without a steady state, in [4, 100000]")
+      ->capture_default_str()->check(CLI::Range(4, 100000));
+  cmd->add_flag("-q,--quiet", opts->quiet, "No progress line");
+  cmd->callback([opts] { run(*opts); });
+}
+
+}  // namespace vibcon::cli
