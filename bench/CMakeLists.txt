@@ -1,0 +1,3 @@
+# Benchmarks: executables that print figures; not part of the test run.
+add_executable(bench_single_body single_body_bench.cpp)
+target_link_libraries(bench_single_body PRIVATE vibcon_models)

@@ -16,7 +16,7 @@ TEST_CASE("Gamma reproduces the paper's quoted values") {
   CHECK_THAT(vibcon::vibration_strength(0.2e-3, 70.0, 9.8), WithinRel(3.95, 0.01));
 }
 
-TEST_CASE("v_c is the period mean: a pure sinusoid gives zero, an offset gives the offset") {
+TEST_CASE("v_c is the period mean: a pure sinusoid gives zero and an offset gives the offset") {
   std::vector<double> t, v;
   for (int i = 0; i <= 1000; ++i) {
     t.push_back(i * 1e-3 / 40.0);  // 25 periods of 40 Hz sampled 40 times each

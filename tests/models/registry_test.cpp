@@ -24,7 +24,7 @@ TEST_CASE("every model declares sane free parameters") {
   }
 }
 
-TEST_CASE("every model: State 1 far below onset, zero on a smooth level floor") {
+TEST_CASE("every model: State 1 far below onset and no drift on a smooth level floor") {
   PredictOptions o;
   for (const auto& m : all_models()) {
     INFO(m->name());

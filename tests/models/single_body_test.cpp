@@ -64,7 +64,7 @@ TEST_CASE("slip onset from rest in a valley matches the analytic threshold") {
   }
 }
 
-TEST_CASE("a self-locking steep face is never climbed; a non-locking one is") {
+TEST_CASE("a self-locking steep face is never climbed but a non-locking one is") {
   // Fastest slide up (toward -x) along a steep face seen over drives up to Gamma = 6: with
   // mu tan(alpha) > 1 friction always wins there, whatever the drive does.
   auto fastest_climb = [](const Scenario& base) {
@@ -91,7 +91,7 @@ TEST_CASE("a self-locking steep face is never climbed; a non-locking one is") {
   CHECK(fastest_climb(with_fins(1.2, 0.5, 5.0, 0.3)) > 1e-3);  // mu tan(alpha) = 0.36
 }
 
-TEST_CASE("smooth floor: level gives v_c = 0, inclined gives v_c <= 0, weak drive State 1") {
+TEST_CASE("smooth floor: no drift when level and none uphill when inclined and State 1 below slip") {
   PredictOptions o;
   for (double a_mm : {0.1, 0.4, 0.8}) {
     for (double f : {20.0, 40.0, 70.0}) {
@@ -151,7 +151,7 @@ TEST_CASE("halving the tolerances changes v_c by less than 1%") {
   }
 }
 
-TEST_CASE("without a periodic orbit, tolerances move v_c only within its error bar") {
+TEST_CASE("without a periodic orbit tolerances move v_c only within its error bar") {
   for (double a_mm : {1.5, 1.7, 2.0}) {
     PredictOptions o;
     o.max_periods = 800;

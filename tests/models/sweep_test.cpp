@@ -28,7 +28,7 @@ TEST_CASE("a sweep gives the same result on one and two threads") {
     CHECK(one[i].conveying_velocity_m_s == two[i].conveying_velocity_m_s);
 }
 
-TEST_CASE("axis text: ranges, lists and errors") {
+TEST_CASE("axis text: ranges and lists and errors") {
   CHECK(parse_axis_values("a", "10:80:5").size() == 15);
   CHECK(parse_axis_values("a", "0.1:1.0:0.1").size() == 10);
   CHECK(parse_axis_values("a", "1,2.5,3") == std::vector<double>{1, 2.5, 3});

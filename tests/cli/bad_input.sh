@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# Every kind of bad input must end with one error line naming the field, exit code 2, and no
+# file written. Usage: bad_input.sh <vibcon executable>
+set -u
+vibcon=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passed=0
+
+cat > "$work/misspelled.toml" <<'TOML'
+[drive]
+amplitud_mm = 0.4
+TOML
+cat > "$work/unknown_table.toml" <<'TOML'
+[drives]
+amplitude_mm = 0.4
+TOML
+cat > "$work/bad_value.toml" <<'TOML'
+[material]
+restitution_pw = 1.2
+TOML
+printf '[drive\namplitude_mm = 0.4\n' > "$work/syntax.toml"
+printf '[drive]\namplitude_mm = 0.4\n' > "$work/unreadable.toml"
+chmod 000 "$work/unreadable.toml"
+
+expect_rejected() {
+  local name=$1 field=$2
+  shift 2
+  local out="$work/out"
+  rm -rf "$out" && mkdir "$out"
+  local err
+  err=$(cd "$out" && "$vibcon" "$@" -o "$out/sweep.csv" 2>&1 >/dev/null </dev/null)
+  local rc=$?
+  # `predict` has no -o: run it separately with a trajectory file instead.
+  local files
+  files=$(ls -A "$out")
+  if [ "$rc" -ne 2 ] || [ -n "$files" ] || ! grep -q -- "$field" <<<"$err"; then
+    echo "FAIL: $name: rc=$rc files=[$files] message=[$err]"
+    failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+
+expect_predict_rejected() {
+  local name=$1 field=$2
+  shift 2
+  local out="$work/out"
+  rm -rf "$out" && mkdir "$out"
+  local err
+  err=$(cd "$out" && "$vibcon" predict "$@" --trajectory "$out/t.csv" 2>&1 >/dev/null </dev/null)
+  local rc=$?
+  local files
+  files=$(ls -A "$out")
+  if [ "$rc" -ne 2 ] || [ -n "$files" ] || ! grep -q -- "$field" <<<"$err"; then
+    echo "FAIL: predict $name: rc=$rc files=[$files] message=[$err]"
+    failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+
+sweep=(sweep --amplitudes-mm 0.2,0.4 -q)
+for cmd in predict sweep; do
+  run() { if [ "$cmd" = predict ]; then expect_predict_rejected "$@"; else
+          local n=$1 f=$2; shift 2; expect_rejected "$n" "$f" "${sweep[@]}" "$@"; fi; }
+  run "amplitude zero" amplitude --amplitude-mm 0
+  run "amplitude negative" amplitude --amplitude-mm -0.1
+  run "frequency zero" frequency --frequency-hz 0
+  run "frequency negative" frequency --frequency-hz -40
+  run "theta 90" incline --incline-deg 90
+  run "theta -95" incline --incline-deg -95
+  run "tan alpha zero" tan_alpha --tan-alpha 0
+  run "tan beta negative" tan_beta --tan-beta -0.5
+  run "fin height zero" height --fin-height-mm 0
+  run "friction negative" friction --friction -0.1
+  run "restitution above 1" restitution --restitution 1.5
+  run "restitution negative" restitution --restitution -0.2
+  run "diameter negative" diameter --particle-diameter-mm -0.1
+  run "amplitude nan" amplitude --amplitude-mm nan
+  run "frequency inf" frequency --frequency-hz inf
+  run "gravity nan" gravity --gravity-m-s2 nan
+  run "misspelled key" amplitud_mm --scenario "$work/misspelled.toml"
+  run "unknown table" drives --scenario "$work/unknown_table.toml"
+  run "bad value in file" restitution_pw --scenario "$work/bad_value.toml"
+  run "syntax error" "not valid TOML" --scenario "$work/syntax.toml"
+  run "missing file" "cannot read" --scenario "$work/nope.toml"
+  run "unknown model" model --model singlebody
+  run "unknown parameter" parameter --param nonsense=1
+  run "parameter out of bounds" restitution --param restitution=2
+done
+# Sweep-only: bad axes and presets.
+expect_rejected "bad axis range" amplitudes sweep --amplitudes-mm 1:0:0.1 -q
+expect_rejected "zero step" amplitudes sweep --amplitudes-mm 0:1:0 -q
+expect_rejected "axis value out of range" amplitude sweep --amplitudes-mm 0.2,-0.1 -q
+expect_rejected "unknown preset" table1-no9 sweep --preset table1-no9 -q
+if [ "$(id -u)" -ne 0 ]; then
+  expect_predict_rejected "unreadable file" "cannot" --scenario "$work/unreadable.toml"
+fi
+
+echo "bad-input cases: $passed passed, $failures failed"
+[ "$failures" -eq 0 ]

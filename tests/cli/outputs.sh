@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The happy path end to end: predict prints a table and JSON with provenance; a 1-D and a 2-D
+# sweep write CSV, PNG and SVG; the same sweep twice gives the same numbers; --version names
+# the commit. Usage: outputs.sh <vibcon executable>
+set -eu
+vibcon=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$vibcon" --version | grep -Eq '^vibcon [0-9]+\.[0-9]+\.[0-9]+ \(commit [0-9a-f]{7,}|unknown' \
+  || fail "--version"
+"$vibcon" predict | grep -q "v_c" || fail "predict table"
+json=$("$vibcon" predict --json --amplitude-mm 0.9 --frequency-hz 50)
+for key in conveying_velocity_mm_s flow_state conveying_rate_per_s provenance scenario_hash commit; do
+  grep -q "\"$key\"" <<<"$json" || fail "predict --json lacks $key"
+done
+"$vibcon" predict --amplitude-mm 0.9 --frequency-hz 50 --trajectory traj.csv >/dev/null
+head -1 traj.csv | grep -q '^# ' || fail "trajectory provenance"
+grep -q '^time_s,' traj.csv || fail "trajectory header"
+
+"$vibcon" sweep --preset table1-no1 -o a.csv -q >/dev/null
+for f in a.csv a.png a.svg; do [ -s "$f" ] || fail "sweep did not write $f"; done
+"$vibcon" sweep --amplitudes-mm 0.3:0.9:0.3 --frequencies-hz 40,60 -o map.csv -q -j 1 >/dev/null
+"$vibcon" sweep --amplitudes-mm 0.3:0.9:0.3 --frequencies-hz 40,60 -o map2.csv -q -j 2 >/dev/null
+for f in map.png map.svg; do [ -s "$f" ] || fail "map sweep did not write $f"; done
+diff <(grep -v '^#' map.csv) <(grep -v '^#' map2.csv) >/dev/null || fail "sweep not reproducible"
+[ "$(grep -vc '^#' map.csv)" -eq 7 ] || fail "map sweep row count"
+ls ./*.partial* 2>/dev/null && fail "partial files left behind"
+echo "outputs: 1 passed, 0 failed"
