@@ -2,11 +2,12 @@
 add_executable(vibcon
   main.cpp
   model_options.cpp
+  optimize_command.cpp
   predict_command.cpp
   result_output.cpp
   gnuplot.cpp
   scenario_options.cpp
   sweep_command.cpp
 )
-target_link_libraries(vibcon PRIVATE vibcon_models CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_link_libraries(vibcon PRIVATE vibcon_models vibcon_optimize CLI11::CLI11 OpenMP::OpenMP_CXX)
 install(TARGETS vibcon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

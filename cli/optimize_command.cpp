@@ -1,0 +1,335 @@
+// `vibcon optimize`: the best fins and drive for the highest conveying rate (or velocity, or
+// mass flow per unit drive acceleration) under the vibrator's and the trough's limits, from a
+// design file or flags; summary for people, --json for scripts, history CSV and a convergence
+// plot.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/gnuplot.hpp"
+#include "cli/model_options.hpp"
+#include "cli/result_output.hpp"
+#include "cli/scenario_options.hpp"
+#include "core/design_variables.hpp"
+#include "core/environment.hpp"
+#include "core/input_error.hpp"
+#include "core/provenance.hpp"
+#include "core/scenario_io.hpp"
+#include "core/text_file.hpp"
+#include "core/toml_reader.hpp"
+#include "optimize/design.hpp"
+
+namespace vibcon::cli {
+
+namespace {
+
+struct OptimizeOptionsCli {
+  ScenarioOptions scenario;
+  ModelOptions model;
+  std::string design_path;
+  std::vector<std::string> free, fix;
+  std::optional<std::string> objective;
+  std::optional<double> max_gamma, max_amplitude_mm, min_incline_deg, min_fin_height_particles,
+      min_face_run_mm, resonance_hz, resonance_margin_hz;
+  std::optional<std::string> band_hz;
+  bool any_state = false;
+  std::optional<std::string> robust_gravities;
+  std::optional<double> fin_tolerance_mm;
+  std::optional<int> starts, evaluations;
+  std::optional<std::uint64_t> seed;
+  int threads = 0;
+  std::string history_csv = "optimize-history.csv";
+  std::string plot_prefix;
+  bool no_plot = false;
+  bool json = false;
+};
+
+double parse_number(const std::string& what, const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || !std::isfinite(v))
+    throw InputError(what + " = " + text + ": must be a finite number");
+  return v;
+}
+
+std::vector<double> parse_gravities(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (item == "earth" || item == "moon" || item == "mars")
+      out.push_back(environment_for_planet(item).gravity_m_s2);
+    else
+      out.push_back(parse_number("--robust-gravities", item));
+  }
+  return out;
+}
+
+DesignVariable& variable(std::vector<DesignVariable>& vars, const std::string& name) {
+  for (auto& v : vars)
+    if (v.name == name) return v;
+  vars.push_back({name, 0.0, 0.0, {}});
+  return vars.back();
+}
+
+// The design file: [variables.NAME] lower/upper/fixed, [constraints], [robust], [search].
+void read_design_file(const std::string& path, DesignProblem& p, SearchSettings& ss) {
+  TomlTable top(parse_toml_file(path), path, "");
+  p.objective = parse_design_objective(top.string("objective", objective_name(p.objective)));
+  TomlTable vars = top.table("variables");
+  for (const std::string& name : vars.keys()) {
+    if (!is_design_variable(name))
+      throw InputError(vars.where(name) + ": not a design variable");
+    TomlTable t = vars.table(name);
+    DesignVariable& v = variable(p.variables, name);
+    v.lower = t.number("lower", v.lower);
+    v.upper = t.number("upper", v.upper);
+    if (auto f = t.optional_number("fixed")) {
+      v.fixed = *f;
+      if (!t.has("lower")) v.lower = *f;
+      if (!t.has("upper")) v.upper = *f;
+    }
+    t.reject_unknown_keys();
+  }
+  vars.reject_unknown_keys();
+  TomlTable c = top.table("constraints");
+  DesignConstraints& k = p.constraints;
+  k.max_gamma = c.number("max_gamma", k.max_gamma);
+  k.max_amplitude_mm = c.number("max_amplitude_mm", k.max_amplitude_mm);
+  k.min_frequency_hz = c.number("min_frequency_hz", k.min_frequency_hz);
+  k.max_frequency_hz = c.number("max_frequency_hz", k.max_frequency_hz);
+  k.min_incline_deg = c.number("min_incline_deg", k.min_incline_deg);
+  k.min_fin_height_particles = c.number("min_fin_height_particles", k.min_fin_height_particles);
+  k.min_face_run_mm = c.number("min_face_run_mm", k.min_face_run_mm);
+  k.resonance_hz = c.number("resonance_hz", k.resonance_hz);
+  k.resonance_margin_hz = c.number("resonance_margin_hz", k.resonance_margin_hz);
+  k.require_conveying = c.boolean("require_conveying", k.require_conveying);
+  c.reject_unknown_keys();
+  TomlTable r = top.table("robust");
+  if (r.has("gravities_m_s2")) {
+    const toml::value root = parse_toml_file(path);
+    for (const auto& g : toml::find<std::vector<toml::value>>(root, "robust", "gravities_m_s2"))
+      p.robust_gravities_m_s2.push_back(g.is_integer() ? static_cast<double>(g.as_integer())
+                                                        : g.as_floating());
+    r.optional_number("gravities_m_s2");  // marks the key as known (read above as a list)
+  }
+  p.fin_height_tolerance_mm = r.number("fin_height_tolerance_mm", p.fin_height_tolerance_mm);
+  r.reject_unknown_keys();
+  TomlTable s = top.table("search");
+  ss.starts = static_cast<int>(s.integer("starts", ss.starts));
+  ss.global_evaluations = static_cast<int>(s.integer("evaluations", ss.global_evaluations));
+  ss.local_evaluations = static_cast<int>(s.integer("local_evaluations", ss.local_evaluations));
+  ss.seed = static_cast<std::uint64_t>(s.integer("seed", static_cast<long>(ss.seed)));
+  s.reject_unknown_keys();
+  top.reject_unknown_keys();
+}
+
+void apply_flags(const OptimizeOptionsCli& o, DesignProblem& p, SearchSettings& ss) {
+  for (const auto& item : o.free) {
+    const auto eq = item.find('='), colon = item.find(':');
+    if (eq == std::string::npos || colon == std::string::npos || colon < eq)
+      throw InputError("--free " + item + ": expected NAME=LOWER:UPPER");
+    const std::string name = item.substr(0, eq);
+    if (!is_design_variable(name)) throw InputError("--free " + item + ": unknown variable " + name);
+    DesignVariable& v = variable(p.variables, name);
+    v.lower = parse_number("--free " + name + " lower", item.substr(eq + 1, colon - eq - 1));
+    v.upper = parse_number("--free " + name + " upper", item.substr(colon + 1));
+    v.fixed.reset();
+  }
+  for (const auto& item : o.fix) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw InputError("--fix " + item + ": expected NAME=VALUE");
+    const std::string name = item.substr(0, eq);
+    if (!is_design_variable(name)) throw InputError("--fix " + item + ": unknown variable " + name);
+    DesignVariable& v = variable(p.variables, name);
+    v.fixed = parse_number("--fix " + name, item.substr(eq + 1));
+    bool had_bounds = v.lower < v.upper;
+    if (!had_bounds) v.lower = v.upper = *v.fixed;
+  }
+  if (o.objective) p.objective = parse_design_objective(*o.objective);
+  DesignConstraints& k = p.constraints;
+  if (o.max_gamma) k.max_gamma = *o.max_gamma;
+  if (o.max_amplitude_mm) k.max_amplitude_mm = *o.max_amplitude_mm;
+  if (o.band_hz) {
+    const auto colon = o.band_hz->find(':');
+    if (colon == std::string::npos) throw InputError("--band-hz " + *o.band_hz + ": expected LOW:HIGH");
+    k.min_frequency_hz = parse_number("--band-hz low", o.band_hz->substr(0, colon));
+    k.max_frequency_hz = parse_number("--band-hz high", o.band_hz->substr(colon + 1));
+  }
+  if (o.min_incline_deg) k.min_incline_deg = *o.min_incline_deg;
+  if (o.min_fin_height_particles) k.min_fin_height_particles = *o.min_fin_height_particles;
+  if (o.min_face_run_mm) k.min_face_run_mm = *o.min_face_run_mm;
+  if (o.resonance_hz) k.resonance_hz = *o.resonance_hz;
+  if (o.resonance_margin_hz) k.resonance_margin_hz = *o.resonance_margin_hz;
+  if (o.any_state) k.require_conveying = false;
+  if (o.robust_gravities) p.robust_gravities_m_s2 = parse_gravities(*o.robust_gravities);
+  if (o.fin_tolerance_mm) p.fin_height_tolerance_mm = *o.fin_tolerance_mm;
+  if (o.starts) ss.starts = *o.starts;
+  if (o.evaluations) ss.global_evaluations = *o.evaluations;
+  if (o.seed) ss.seed = *o.seed;
+}
+
+void write_history(const std::string& path, const DesignResult& r, const DesignProblem& p) {
+  AtomicFile f(path);
+  auto& out = f.stream();
+  auto prov = provenance(p.base, r.search.history.empty() ? 0 : 0);
+  prov["model"] = p.model->name();
+  prov["objective"] = objective_name(p.objective);
+  for (const auto& [k, v] : prov.items())
+    out << "# " << k << ": " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
+  out << "start,phase,evaluation";
+  for (const auto& n : r.free_variables) out << "," << n;
+  out << ",objective,worst_constraint,best_feasible\n" << std::setprecision(10);
+  std::map<int, double> best;
+  for (const auto& e : r.search.history) {
+    if (!best.count(e.start)) best[e.start] = 0.0;
+    if (e.worst_constraint <= 0.0) best[e.start] = std::max(best[e.start], e.objective);
+    out << e.start << "," << e.phase << "," << e.index;
+    for (double x : e.x) out << "," << x;
+    out << "," << e.objective << "," << e.worst_constraint << "," << best[e.start] << "\n";
+  }
+  f.commit();
+}
+
+std::string convergence_script(const std::string& csv, size_t n_free, int starts,
+                               const std::string& unit) {
+  const int col_best = static_cast<int>(n_free) + 6;
+  std::string s = "set datafile separator ','\nset title 'vibcon optimize: convergence'\n";
+  s += "set xlabel 'evaluation'\nset ylabel 'best feasible objective [" + unit + "]' noenhanced\n";
+  s += "set grid\nset key bottom right\nplot ";
+  for (int k = 0; k < starts; ++k) {
+    if (k) s += ", ";
+    s += "'" + csv + "' using ($1==" + std::to_string(k) + " ? $3 : NaN):" +
+         std::to_string(col_best) + " with lines lw 2 title 'start " + std::to_string(k) + "'";
+  }
+  return s + "\n";
+}
+
+nlohmann::json point_json(const DesignPoint& d) {
+  return {{"values", d.values}, {"objective", d.objective}, {"prediction", prediction_to_json(d.prediction)}};
+}
+
+void run(const OptimizeOptionsCli& o) {
+  require_writable_output("--history", o.history_csv);
+  if (!o.plot_prefix.empty()) require_writable_output("--plot", o.plot_prefix + ".png");
+  DesignProblem p;
+  p.base = build_scenario(o.scenario);
+  p.model = &chosen_model(o.model);
+  p.parameters = chosen_parameters(o.model, *p.model);
+  p.variables = default_design_variables();
+  p.predict.max_periods = 200;  // per evaluation; chaotic designs are valued conservatively anyway
+  SearchSettings ss;
+  ss.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  ss.starts = std::max(2, ss.threads);
+  if (!o.design_path.empty()) read_design_file(o.design_path, p, ss);
+  apply_flags(o, p, ss);
+  if (ss.starts < 1 || ss.starts > 64) throw_bad_field("starts", ss.starts, "must be in [1, 64]");
+  if (ss.global_evaluations < 10 || ss.global_evaluations > 1000000)
+    throw_bad_field("evaluations", ss.global_evaluations, "must be in [10, 1e6]");
+  validate_design(p);
+  if (!o.no_plot) require_gnuplot();
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const DesignResult r = optimize_design(p, ss);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_history(o.history_csv, r, p);
+  std::string plot_note;
+  if (!o.no_plot) {
+    std::string prefix = o.plot_prefix;
+    if (prefix.empty()) prefix = std::filesystem::path(o.history_csv).replace_extension("").string();
+    const auto files = render_plot(prefix, convergence_script(o.history_csv, r.free_variables.size(),
+                                                              ss.starts, objective_unit(p.objective)));
+    plot_note = files.png + ", " + files.svg;
+  }
+  const double improvement = r.baseline.objective > 0.0 ? r.optimum.objective / r.baseline.objective : 0.0;
+  if (o.json) {
+    nlohmann::json j = {{"model", p.model->name()},
+                        {"objective", objective_name(p.objective)},
+                        {"objective_unit", objective_unit(p.objective)},
+                        {"feasible", r.feasible},
+                        {"optimum", point_json(r.optimum)},
+                        {"baseline", point_json(r.baseline)},
+                        {"improvement_factor", improvement},
+                        {"free_variables", r.free_variables},
+                        {"active_constraints", r.active_constraints},
+                        {"sensitivity", r.sensitivity},
+                        {"noise_check", r.noise_check},
+                        {"evaluations", r.search.history.size()},
+                        {"wall_time_s", wall_s},
+                        {"scenario", scenario_to_json(r.optimum.scenario)},
+                        {"provenance", provenance(p.base, ss.seed)}};
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("vibcon optimize: %s model, objective %s [%s], %zu free variables, %d starts\n",
+              p.model->name().c_str(), objective_name(p.objective).c_str(),
+              objective_unit(p.objective).c_str(), r.free_variables.size(), ss.starts);
+  std::printf("  optimum    ");
+  for (const auto& [k, v] : r.optimum.values) std::printf(" %s = %.4g", k.c_str(), v);
+  std::printf("\n  objective   %.5g%s (v_c = %+.3f mm/s, state %d, R_c = %.4f 1/s)\n",
+              r.optimum.objective, r.feasible ? "" : "  INFEASIBLE: no point met every constraint",
+              r.optimum.prediction.conveying_velocity_m_s * 1e3,
+              state_number(r.optimum.prediction.state), r.optimum.prediction.conveying_rate_per_s);
+  std::printf("  baseline    %.5g (the starting design: v_c = %+.3f mm/s, state %d)\n",
+              r.baseline.objective, r.baseline.prediction.conveying_velocity_m_s * 1e3,
+              state_number(r.baseline.prediction.state));
+  if (r.baseline.objective > 0.0) std::printf("  improvement x %.2f\n", improvement);
+  std::printf("  active      ");
+  for (const auto& a : r.active_constraints) std::printf("%s ", a.c_str());
+  std::printf("%s\n  sensitivity", r.active_constraints.empty() ? "(none)" : "");
+  for (const auto& [k, v] : r.sensitivity) std::printf(" d/d %s = %.3g;", k.c_str(), v);
+  std::printf("\n  noise       |objective change| with model tolerances halved: %.3g\n", r.noise_check);
+  std::printf("  search      %zu evaluations in %.2f s on %d threads\n", r.search.history.size(),
+              wall_s, ss.threads);
+  std::printf("  wrote       %s%s%s\n", o.history_csv.c_str(), plot_note.empty() ? "" : ", ",
+              plot_note.c_str());
+}
+
+}  // namespace
+
+void register_optimize_command(CLI::App& app) {
+  auto o = std::make_shared<OptimizeOptionsCli>();
+  CLI::App* cmd = app.add_subcommand(
+      "optimize", "Optimise fin angles, fin height, A, f and theta for the highest conveying rate");
+  add_scenario_options(*cmd, o->scenario);
+  add_model_options(*cmd, o->model);
+  cmd->add_option("-d,--design", o->design_path,
+                  "Design file (TOML): objective, [variables.NAME] lower/upper/fixed, "
+                  "[constraints], [robust], [search]");
+  cmd->add_option("--free", o->free, "Free variable NAME=LOWER:UPPER (repeatable)");
+  cmd->add_option("--fix", o->fix, "Fixed variable NAME=VALUE (repeatable)");
+  cmd->add_option("--objective", o->objective, "rate (R_c, default), velocity (v_c) or flow_per_acceleration");
+  auto* g = "Constraints";
+  cmd->add_option("--max-gamma", o->max_gamma, "Largest Gamma = A (2 pi f)^2 / g (default 10)")->group(g);
+  cmd->add_option("--max-stroke-mm", o->max_amplitude_mm, "Vibrator's largest amplitude [mm] (default 1)")->group(g);
+  cmd->add_option("--band-hz", o->band_hz, "Vibrator's frequency band LOW:HIGH [Hz] (default 10:80)")->group(g);
+  cmd->add_option("--min-incline-deg", o->min_incline_deg, "Least inclination the lift needs [deg] (default 5)")->group(g);
+  cmd->add_option("--min-fin-height-particles", o->min_fin_height_particles, "h_F at least this many particle diameters (default 3)")->group(g);
+  cmd->add_option("--min-face-run-mm", o->min_face_run_mm, "Each fin face at least this long [mm] (default 0.1)")->group(g);
+  cmd->add_option("--resonance-hz", o->resonance_hz, "Trough's first bending mode [Hz] (default 63)")->group(g);
+  cmd->add_option("--resonance-margin-hz", o->resonance_margin_hz, "Keep |f - resonance| >= this [Hz] (default 5; 0 off; ignored by the oblique model)")->group(g);
+  cmd->add_flag("--any-state", o->any_state, "Do not require State 3 at the optimum")->group(g);
+  cmd->add_option("--robust-gravities", o->robust_gravities, "Maximise the worst rate over these gravities: names or m/s2, e.g. moon,earth")->group(g);
+  cmd->add_option("--fin-tolerance-mm", o->fin_tolerance_mm, "Maximise the worst rate over h_F -/+ this [mm]")->group(g);
+  cmd->add_option("--starts", o->starts, "Seeded independent starts (default: one per thread, at least 2)");
+  cmd->add_option("--evaluations", o->evaluations, "ISRES evaluations per start (default 1500)");
+  cmd->add_option("--seed", o->seed, "Random seed (default 1)");
+  cmd->add_option("-j,--threads", o->threads, "Threads (default: all cores)")->check(CLI::Range(1, 256));
+  cmd->add_option("--history", o->history_csv, "History of every evaluation (CSV)")->capture_default_str();
+  cmd->add_option("--plot", o->plot_prefix, "Convergence plot prefix (default: the history name)");
+  cmd->add_flag("--no-plot", o->no_plot, "Do not plot");
+  cmd->add_flag("--json", o->json, "Print the result as JSON");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace vibcon::cli

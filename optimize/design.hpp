@@ -1,0 +1,88 @@
+// Conveyor design optimisation: which variables move and within what bounds, what limits the
+// hardware puts on them, what to maximise, and for which gravities. Built on the generic
+// search (optimize/search) over any registered reduced model.
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/model.hpp"
+#include "optimize/search.hpp"
+
+namespace vibcon {
+
+struct DesignVariable {
+  std::string name;  // a design variable of core/design_variables
+  double lower = 0.0, upper = 0.0;
+  std::optional<double> fixed;
+};
+
+// Bounds the optimiser starts from when a variable is not given: the ranges of the paper's
+// experiments for the drive, and fins that can still be machined.
+std::vector<DesignVariable> default_design_variables();
+
+struct DesignConstraints {
+  double max_gamma = 10.0;               // vibrator acceleration limit
+  double max_amplitude_mm = 1.0;         // vibrator stroke
+  double min_frequency_hz = 10.0;        // vibrator band
+  double max_frequency_hz = 80.0;
+  double min_incline_deg = 5.0;          // the lift the installation needs
+  double min_fin_height_particles = 3.0; // h_F >= this many particle diameters
+  double min_face_run_mm = 0.1;          // each fin face at least this long along the trough
+  double resonance_hz = 63.0;            // the trough's first bending mode (paper, FEM)
+  double resonance_margin_hz = 5.0;      // keep |f - resonance| >= margin; 0 disables
+  bool require_conveying = true;         // the result must be State 3
+};
+
+enum class DesignObjective { Rate, Velocity, FlowPerAcceleration };
+DesignObjective parse_design_objective(const std::string& name);
+std::string objective_name(DesignObjective o);
+std::string objective_unit(DesignObjective o);
+
+struct DesignProblem {
+  Scenario base;  // the starting design; values of fixed and absent variables come from it
+  const Model* model = nullptr;
+  ParameterValues parameters;
+  std::vector<DesignVariable> variables;
+  DesignConstraints constraints;
+  DesignObjective objective = DesignObjective::Rate;
+  // Robust mode: the objective is the worst over these gravities (empty: the scenario's) and
+  // over fin heights h_F -/+ this tolerance (0: nominal only).
+  std::vector<double> robust_gravities_m_s2;
+  double fin_height_tolerance_mm = 0.0;
+  PredictOptions predict;
+};
+
+struct DesignPoint {
+  std::map<std::string, double> values;  // every variable, free and fixed
+  double objective = 0.0;                // the conservative value optimised (see README)
+  Prediction prediction;                 // nominal conditions
+  Scenario scenario;
+};
+
+struct DesignResult {
+  DesignPoint optimum;
+  DesignPoint baseline;                  // the starting design, for comparison
+  std::vector<std::string> free_variables;
+  std::vector<std::string> active_constraints;
+  bool feasible = false;
+  std::map<std::string, double> sensitivity;  // d objective / d variable at the optimum
+  double noise_check = 0.0;              // |objective change| at the optimum with tolerances halved
+  SearchResult search;
+};
+
+// Throws InputError for bounds that cross, fixed values outside bounds or constraints that
+// no point within the bounds can meet (naming which).
+void validate_design(const DesignProblem& p);
+
+DesignResult optimize_design(const DesignProblem& p, const SearchSettings& settings);
+
+// The conservative objective of one design (used by the search, exposed for tests and
+// brute-force comparison). `constraint_violation` receives the worst scaled constraint.
+double evaluate_design(const DesignProblem& p, const std::map<std::string, double>& values,
+                       Prediction* nominal = nullptr, Scenario* scenario = nullptr);
+std::vector<std::pair<std::string, double>> design_constraint_values(
+    const DesignProblem& p, const std::map<std::string, double>& values);
+
+}  // namespace vibcon
