@@ -22,6 +22,15 @@ void add_scenario_options(CLI::App& cmd, ScenarioOptions& o) {
   cmd.add_option("--normal-ratio", o.normal_amplitude_ratio,
                  "Normal drive amplitude as a fraction of A, >= 0")->group(g);
   cmd.add_option("--normal-phase-deg", o.normal_phase_deg, "Phase of the normal drive [deg]")->group(g);
+  cmd.add_flag("--trough-modes", o.trough_modes,
+               "Normal motion from the trough's first bending mode (63 Hz, damping 0.05, "
+               "coupling 0.0222: 11 deg oblique at 65 Hz)")->group(g);
+  cmd.add_option("--mode-frequency-hz", o.mode_frequency_hz,
+                 "First bending mode frequency [Hz], > 0 (implies --trough-modes)")->group(g);
+  cmd.add_option("--mode-damping-ratio", o.mode_damping_ratio,
+                 "First bending mode damping ratio, > 0 (implies --trough-modes)")->group(g);
+  cmd.add_option("--mode-coupling", o.mode_coupling,
+                 "Coupling of the drive into the first mode (implies --trough-modes)")->group(g);
   cmd.add_option("--planet", o.planet, "Gravity by name: earth (9.8), moon (1.62), mars (3.71)")->group(g);
   cmd.add_option("--gravity-m-s2", o.gravity_m_s2, "Gravity [m/s2], > 0 (custom planet)")->group(g);
   cmd.add_option("--friction", o.friction, "Particle-wall and particle-particle friction mu_s, >= 0")->group(g);
@@ -46,11 +55,26 @@ Scenario build_scenario(const ScenarioOptions& o) {
         o.tan_beta.value_or(f.is_smooth() ? 0.5 : f.tan_beta()),
         mm_to_m(o.fin_height_mm.value_or(f.is_smooth() ? 0.4 : units::m_to_mm(f.height_m()))));
   }
-  NormalMotion n = s.drive.normal();
-  if (o.normal_amplitude_ratio) n.amplitude_ratio = *o.normal_amplitude_ratio;
-  if (o.normal_phase_deg) n.phase_rad = units::deg_to_rad(*o.normal_phase_deg);
-  s.drive = Drive(o.amplitude_mm ? mm_to_m(*o.amplitude_mm) : s.drive.amplitude_m(),
-                  o.frequency_hz.value_or(s.drive.frequency_hz()), n);
+  const bool modes = o.trough_modes || o.mode_frequency_hz || o.mode_damping_ratio || o.mode_coupling;
+  if (modes) {
+    if (o.normal_amplitude_ratio || o.normal_phase_deg)
+      throw InputError("--normal-ratio/--normal-phase-deg cannot be combined with the trough modes");
+    TroughModes m = s.trough_modes.value_or(TroughModes{});
+    if (o.mode_frequency_hz) m.first.frequency_hz = *o.mode_frequency_hz;
+    if (o.mode_damping_ratio) m.first.damping_ratio = *o.mode_damping_ratio;
+    if (o.mode_coupling) m.first.coupling = *o.mode_coupling;
+    validate(m, "--mode");
+    s.trough_modes = m;
+  }
+  if (o.normal_amplitude_ratio || o.normal_phase_deg) {
+    NormalMotion n = s.drive.normal();
+    if (o.normal_amplitude_ratio) n.amplitude_ratio = *o.normal_amplitude_ratio;
+    if (o.normal_phase_deg) n.phase_rad = units::deg_to_rad(*o.normal_phase_deg);
+    s.trough_modes.reset();  // an explicit normal motion replaces the file's modes
+    s.drive = Drive(s.drive.amplitude_m(), s.drive.frequency_hz(), n);
+  }
+  s.drive = drive_at(s, o.amplitude_mm ? mm_to_m(*o.amplitude_mm) : s.drive.amplitude_m(),
+                     o.frequency_hz.value_or(s.drive.frequency_hz()));
   if (o.planet && o.gravity_m_s2)
     throw InputError("--planet and --gravity-m-s2 exclude each other");
   if (o.planet) s.environment = environment_for_planet(*o.planet);

@@ -19,6 +19,8 @@ struct ScenarioOptions {
   std::optional<std::string> planet;
   std::optional<double> gravity_m_s2;
   std::optional<double> friction, restitution, particle_diameter_mm, bed_depth_mm;
+  bool trough_modes = false;  // the trough's modal normal motion with core's defaults
+  std::optional<double> mode_frequency_hz, mode_damping_ratio, mode_coupling;
 };
 
 void add_scenario_options(CLI::App& cmd, ScenarioOptions& opts);

@@ -11,7 +11,8 @@ add_library(vibcon_core
   scenario.cpp
   scenario_io.cpp
   text_file.cpp
-  toml_reader.cpp)
+  toml_reader.cpp
+  trough_modes.cpp)
 add_dependencies(vibcon_core vibcon_version_header)
 target_include_directories(vibcon_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(vibcon_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json toml11::toml11)

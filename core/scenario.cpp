@@ -45,6 +45,11 @@ void validate(const Trough& t) {
 double Scenario::gravity_along() const { return -gravity() * std::sin(trough.incline_rad); }
 double Scenario::gravity_normal() const { return -gravity() * std::cos(trough.incline_rad); }
 
+Drive drive_at(const Scenario& s, double amplitude_m, double frequency_hz) {
+  if (s.trough_modes) return modal_drive(amplitude_m, frequency_hz, *s.trough_modes);
+  return Drive(amplitude_m, frequency_hz, s.drive.normal());
+}
+
 Scenario paper_scenario() { return Scenario{}; }
 
 void validate(const Scenario& s) {
@@ -52,6 +57,7 @@ void validate(const Scenario& s) {
   validate(s.material);
   validate(s.bed);
   require_positive("environment.gravity_m_s2", s.environment.gravity_m_s2);
+  if (s.trough_modes) validate(*s.trough_modes);
   const double d = s.bed.particle_diameter_m;
   if (!s.trough.fins.is_smooth() && d > s.trough.fins.pitch_m())
     throw_bad_field("bed.particle_diameter_mm", units::m_to_mm(d),

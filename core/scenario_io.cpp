@@ -51,6 +51,31 @@ Drive read_drive(TomlTable t, const Drive& d) {
   return Drive(mm_to_m(a), f, n);
 }
 
+// [trough_modes]: the first bending mode (its keys default to TroughModes' defaults) and, when
+// second_frequency_hz is given, a second one whose damping and coupling default to the first's.
+TroughModes read_trough_modes(TomlTable t, const std::string& origin) {
+  TroughModes m;
+  m.first.frequency_hz = t.number("first_frequency_hz", m.first.frequency_hz);
+  m.first.damping_ratio = t.number("first_damping_ratio", m.first.damping_ratio);
+  m.first.coupling = t.number("coupling", m.first.coupling);
+  const auto f2 = t.optional_number("second_frequency_hz");
+  const auto z2 = t.optional_number("second_damping_ratio");
+  const auto c2 = t.optional_number("second_coupling");
+  if (f2) {
+    m.second = TroughMode{*f2, z2.value_or(m.first.damping_ratio), c2.value_or(m.first.coupling)};
+  } else if (z2 || c2) {
+    throw InputError(t.where("second_frequency_hz") +
+                     ": required when second_damping_ratio or second_coupling is given");
+  }
+  t.reject_unknown_keys();
+  try {
+    validate(m);
+  } catch (const InputError& e) {
+    throw InputError(origin + ": " + e.what());
+  }
+  return m;
+}
+
 void read_material(TomlTable t, Material& m) {
   m.particle_density_kg_m3 = t.number("particle_density_kg_m3", m.particle_density_kg_m3);
   m.particle_shear_modulus_pa = t.number("particle_shear_modulus_pa", m.particle_shear_modulus_pa);
@@ -114,7 +139,16 @@ Scenario read_scenario_text(const std::string& text, const std::string& origin) 
   s.source = origin;
   s.name = top.string("name", s.name);
   read_trough(top.table("trough"), top.table("fins"), s.trough);
+  if (top.has("trough_modes")) {
+    TomlTable drive = top.table("drive");
+    for (const char* key : {"normal_amplitude_ratio", "normal_phase_deg"})
+      if (drive.has(key))
+        throw InputError(origin + ": drive." + key +
+                         " cannot be combined with [trough_modes]: the modes give the normal motion");
+    s.trough_modes = read_trough_modes(top.table("trough_modes"), origin);
+  }
   s.drive = read_drive(top.table("drive"), s.drive);
+  if (s.trough_modes) s.drive = drive_at(s, s.drive.amplitude_m(), s.drive.frequency_hz());
   read_material(top.table("material"), s.material);
   read_bed(top.table("bed"), s.bed);
   read_environment(top.table("environment"), s.environment);
@@ -140,7 +174,7 @@ nlohmann::json scenario_to_json(const Scenario& s) {
     fins["height_mm"] = m_to_mm(f.height_m());
   }
   const Material& m = s.material;
-  return {
+  nlohmann::json j = {
       {"name", s.name},
       {"trough",
        {{"length_mm", m_to_mm(s.trough.length_m)},
@@ -176,16 +210,36 @@ nlohmann::json scenario_to_json(const Scenario& s) {
       {"environment",
        {{"planet", s.environment.planet}, {"gravity_m_s2", s.environment.gravity_m_s2}}},
   };
+  // Only when given, so that scenarios without modes keep their hash.
+  if (s.trough_modes) {
+    const TroughModes& tm = *s.trough_modes;
+    j["trough_modes"] = {{"first_frequency_hz", tm.first.frequency_hz},
+                         {"first_damping_ratio", tm.first.damping_ratio},
+                         {"coupling", tm.first.coupling}};
+    if (tm.second) {
+      j["trough_modes"]["second_frequency_hz"] = tm.second->frequency_hz;
+      j["trough_modes"]["second_damping_ratio"] = tm.second->damping_ratio;
+      j["trough_modes"]["second_coupling"] = tm.second->coupling;
+    }
+  }
+  return j;
 }
 
 std::string scenario_to_toml(const Scenario& s) {
   nlohmann::json j = scenario_to_json(s);
   // Named planets are written by name only: the reader refuses a gravity beside a name.
   if (s.environment.planet != "custom") j["environment"].erase("gravity_m_s2");
+  // With modes the normal motion is derived, and the reader refuses it given twice.
+  if (s.trough_modes) {
+    j["drive"].erase("normal_amplitude_ratio");
+    j["drive"].erase("normal_phase_deg");
+  }
   std::ostringstream out;
   out << std::setprecision(17);
   out << "name = " << j["name"].dump() << "\n";
-  for (const char* section : {"trough", "fins", "drive", "material", "bed", "environment"}) {
+  for (const char* section :
+       {"trough", "fins", "drive", "material", "bed", "environment", "trough_modes"}) {
+    if (!j.contains(section)) continue;
     out << "\n[" << section << "]\n";
     for (const auto& [k, v] : j[section].items()) out << k << " = " << v.dump() << "\n";
   }

@@ -2,6 +2,8 @@
 add_library(vibcon_models
   contact_path.cpp
   cvode_integrator.cpp
+  layered.cpp
+  oblique.cpp
   registry.cpp
   single_body.cpp)
 target_link_libraries(vibcon_models PUBLIC vibcon_core

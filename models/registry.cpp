@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "core/input_error.hpp"
+#include "models/layered.hpp"
+#include "models/oblique.hpp"
 #include "models/single_body.hpp"
 
 namespace vibcon {
@@ -12,6 +14,8 @@ const std::vector<std::unique_ptr<Model>>& all_models() {
   static const std::vector<std::unique_ptr<Model>> models = [] {
     std::vector<std::unique_ptr<Model>> m;
     m.push_back(std::make_unique<SingleBodyModel>());
+    m.push_back(std::make_unique<LayeredModel>());
+    m.push_back(std::make_unique<ObliqueModel>());
     return m;
   }();
   return models;

@@ -1,0 +1,428 @@
+// Hybrid simulation of the layered bed with CVODE.
+//
+// Per unit floor area, layers k = 0 (bottom) .. N-1 of mass m = rho_b h / N, positions x_k and
+// velocities u_k relative to the trough, with a(t) = -g sin theta - X''(t) and the normal
+// acceleration g_n(t) = g cos theta + Z''(t):
+//   m u_k' = m a + T_{k+1} - T_k   (T_0 = floor friction R, T_N = 0)
+//   T_k = K e_k + C (u_k - u_{k-1})                 chain force of interface k (between k-1, k)
+//   chains intact: e_k' = u_k - u_{k-1}, while |K e_k| <= mu_b N_k, N_k = (N - k) m g_n
+//   chains slipping (sign s): K e_k = s mu_b N_k, until the slider stops
+//   floor: u_0 = 0 while -mu_back W <= m a + T_1 <= mu_fwd W, W = N m g_n; else
+//          R = -s mu_s W (s the sliding direction)
+// K = G / (h / N) (a shear modulus over the layer thickness), C = 2 zeta sqrt(K m).
+// When g_n < 0 the bed is thrown: every normal load, so every friction limit, is zero; the
+// bed's own normal motion is not followed (it lands, plastically, when g_n turns positive).
+#include "models/layered.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+#include <string>
+
+#include "core/input_error.hpp"
+#include "core/units.hpp"
+#include "models/cvode_integrator.hpp"
+
+namespace vibcon {
+
+std::string LayeredModel::description() const {
+  return "the bed as N stacked layers: bottom layer ratcheted by the fins, upper layers on "
+         "Coulomb-limited elastic/viscous force chains; stick/slip events by CVODE roots";
+}
+
+std::vector<FreeParameter> LayeredModel::parameters() const {
+  // bulk_friction 0.65: tan(33 deg), the friction angle of a sand with mu_s = 0.6 and rolling
+  // resistance 0.075 (particle friction alone gives ~0.5, rolling resistance adds interlocking).
+  // shear_modulus 200 Pa: the chains of a loose bed under ~10 Pa of overburden are soft; with
+  // it a 0.23 mm layer has a shear frequency of ~250 Hz, a few times the drive, so the upper
+  // layers follow with a visible lag, as in Fig. 18. tip_shear_friction 2.0: shearing the
+  // bottom layer backward over grains locked in the valleys needs dilation, so it exceeds the
+  // forward resistance tan(beta + phi_w) = 1.58 of the paper's fins; below that the fins give
+  // no ratchet.
+  return {
+      {"layers", "1", "number of layers (whole number)", 1.0, 20.0, 3.0},
+      {"bulk_friction", "1", "Coulomb friction between layers (effective bulk friction)", 0.01, 50.0, 0.65},
+      {"shear_modulus_pa", "Pa", "elastic shear stiffness of the force chains (K = G / layer thickness)",
+       1.0, 1e9, 200.0},
+      {"chain_damping_ratio", "1", "viscous shear of the chains as a damping ratio of one layer",
+       1e-3, 5.0, 0.3},
+      {"tip_shear_friction", "1", "resistance to shearing the bottom layer back over the fin tips",
+       0.01, 100.0, 2.0},
+      {"wall_friction_factor", "1", "floor friction = factor * material.friction_pw", 0.05, 3.0, 1.0},
+  };
+}
+
+RatchetLaw ratchet_law(const FinProfile& fins, double mu_w, double tip_shear) {
+  if (fins.is_smooth()) return {mu_w, mu_w};
+  const double phi = std::atan(mu_w);
+  const double beta = std::atan(fins.tan_beta()), alpha = std::atan(fins.tan_alpha());
+  const double forward = beta + phi < 0.5 * units::pi ? std::tan(beta + phi) : tip_shear;
+  const double steep = alpha + phi < 0.5 * units::pi ? std::tan(alpha + phi) : tip_shear;
+  return {std::min(forward, tip_shear), std::min(steep, tip_shear)};
+}
+
+namespace {
+
+enum class Slip { Stick = 0, Forward = 1, Backward = -1 };
+double sign_of(Slip s) { return static_cast<double>(static_cast<int>(s)); }
+
+struct Setup {
+  int n;
+  double m, K, C, mu_b;
+  RatchetLaw floor;
+};
+
+class LayeredSimulation {
+ public:
+  LayeredSimulation(const Scenario& s, const Setup& setup, const PredictOptions& o)
+      : s_(s),
+        d_(s.drive),
+        k_(setup),
+        o_(o),
+        n_(setup.n),
+        y_(3 * setup.n - 1, 0.0),
+        modes_(setup.n, Slip::Stick),
+        cvode_(3 * setup.n - 1, o.relative_tolerance, tolerances(), s.drive.period_s() / 64.0) {}
+
+  Prediction run();
+
+ private:
+  std::vector<double> tolerances() const {
+    const double xa = o_.absolute_tolerance_scale * d_.amplitude_m();
+    const double va = xa * d_.omega();
+    std::vector<double> tol(3 * n_ - 1, xa);
+    for (int k = 0; k < n_; ++k) tol[n_ + k] = va;
+    return tol;
+  }
+  // Index helpers into y: x_k, u_k, e_k (k >= 1).
+  int ix(int k) const { return k; }
+  int iu(int k) const { return n_ + k; }
+  int ie(int k) const { return 2 * n_ + k - 1; }
+
+  double along(double t) const { return s_.gravity_along() - d_.x_acceleration(t); }
+  double normal_acc(double t) const { return -s_.gravity_normal() + d_.z_acceleration(t); }
+  double normal_jerk(double t) const {
+    const double w = d_.omega();
+    return -w * w * d_.z_velocity(t);
+  }
+  // Normal load carried by interface k (k = 0: the floor) and its rate of change.
+  double load(int k, double t) const { return (n_ - k) * k_.m * std::max(normal_acc(t), 0.0); }
+  double load_rate(int k, double t) const {
+    return normal_acc(t) > 0.0 ? (n_ - k) * k_.m * normal_jerk(t) : 0.0;
+  }
+  double chain_force(int k, const double* y) const {
+    return k_.K * y[ie(k)] + k_.C * (y[iu(k)] - y[iu(k - 1)]);
+  }
+  // Force on the bottom layer from everything but the floor.
+  double floor_demand(double t, const double* y) const {
+    return k_.m * along(t) + (n_ > 1 ? chain_force(1, y) : 0.0);
+  }
+
+  void rhs(double t, const double* y, double* yd) const;
+  void roots(double t, const double* y, double* g) const;
+  void decide_floor(double t);
+  void decide_chain(int k, double t);
+  void start_phase(double t);
+  void handle(const CvodeIntegrator::Step& step);
+
+  const Scenario& s_;
+  const Drive& d_;
+  Setup k_;
+  PredictOptions o_;
+  int n_;
+  std::vector<double> y_;
+  std::vector<Slip> modes_;  // [0]: floor, [k >= 1]: interface k
+  CvodeIntegrator cvode_;
+  double t_ = 0.0;
+  long events_ = 0;
+};
+
+void LayeredSimulation::rhs(double t, const double* y, double* yd) const {
+  const double a = along(t);
+  for (int k = 0; k < n_; ++k) {
+    const double below = k == 0 ? 0.0 : chain_force(k, y);
+    const double above = k + 1 < n_ ? chain_force(k + 1, y) : 0.0;
+    if (k == 0) {
+      if (modes_[0] == Slip::Stick) {
+        yd[ix(0)] = yd[iu(0)] = 0.0;
+        continue;
+      }
+      const double s = sign_of(modes_[0]);
+      const double mu = s > 0.0 ? k_.floor.forward : k_.floor.backward;
+      yd[ix(0)] = y[iu(0)];
+      yd[iu(0)] = a + (above - s * mu * load(0, t)) / k_.m;
+      continue;
+    }
+    yd[ix(k)] = y[iu(k)];
+    yd[iu(k)] = a + (above - below) / k_.m;
+    yd[ie(k)] = modes_[k] == Slip::Stick
+                    ? y[iu(k)] - y[iu(k - 1)]
+                    : sign_of(modes_[k]) * k_.mu_b * load_rate(k, t) / k_.K;
+  }
+}
+
+// g[0]: the normal acceleration (throw and landing); g[1], g[2]: the floor; g[2k+1], g[2k+2]:
+// interface k. A stuck contact watches both friction limits (rising crossings); a slipping one
+// watches the end of its slip (a crossing against the sliding direction) and parks the other.
+void LayeredSimulation::roots(double t, const double* y, double* g) const {
+  g[0] = normal_acc(t);
+  if (modes_[0] == Slip::Stick) {
+    const double f = floor_demand(t, y), w = load(0, t);
+    g[1] = f - k_.floor.forward * w;
+    g[2] = -f - k_.floor.backward * w;
+  } else {
+    g[1] = y[iu(0)];
+    g[2] = 1.0;
+  }
+  for (int k = 1; k < n_; ++k) {
+    const double limit = k_.mu_b * load(k, t);
+    if (modes_[k] == Slip::Stick) {
+      g[2 * k + 1] = k_.K * y[ie(k)] - limit;
+      g[2 * k + 2] = -k_.K * y[ie(k)] - limit;
+    } else {
+      const double s = sign_of(modes_[k]);
+      g[2 * k + 1] = (y[iu(k)] - y[iu(k - 1)]) - s * k_.mu_b * load_rate(k, t) / k_.K;
+      g[2 * k + 2] = 1.0;
+    }
+  }
+}
+
+void LayeredSimulation::decide_floor(double t) {
+  const double f = floor_demand(t, y_.data()), w = load(0, t);
+  if (f > k_.floor.forward * w) modes_[0] = Slip::Forward;
+  else if (-f > k_.floor.backward * w) modes_[0] = Slip::Backward;
+  else modes_[0] = Slip::Stick;
+  if (modes_[0] == Slip::Stick) y_[iu(0)] = 0.0;
+}
+
+// The chains hold while their elastic force is inside the friction cone; at the limit they
+// slip in the direction of the relative motion they resist.
+void LayeredSimulation::decide_chain(int k, double t) {
+  const double limit = k_.mu_b * load(k, t);
+  const double force = k_.K * y_[ie(k)];
+  if (std::abs(force) < limit || (limit == 0.0 && force == 0.0)) {
+    modes_[k] = Slip::Stick;
+    return;
+  }
+  modes_[k] = force > 0.0 ? Slip::Forward : Slip::Backward;
+  y_[ie(k)] = sign_of(modes_[k]) * limit / k_.K;
+}
+
+void LayeredSimulation::start_phase(double t) {
+  t_ = t;
+  if (++events_ > 200000L + 2000L * o_.max_periods)
+    throw std::runtime_error("layered: too many stick/slip events at t = " + std::to_string(t) + " s");
+  std::vector<int> dir(2 * n_ + 1, 0);
+  dir[1] = modes_[0] == Slip::Stick ? 1 : -static_cast<int>(modes_[0]);
+  dir[2] = 1;
+  for (int k = 1; k < n_; ++k) {
+    dir[2 * k + 1] = modes_[k] == Slip::Stick ? 1 : -static_cast<int>(modes_[k]);
+    dir[2 * k + 2] = 1;
+  }
+  cvode_.start(
+      t, y_.data(), [this](double tt, const double* y, double* yd) { rhs(tt, y, yd); }, 2 * n_ + 1,
+      [this](double tt, const double* y, double* g) { roots(tt, y, g); }, dir);
+}
+
+void LayeredSimulation::handle(const CvodeIntegrator::Step& step) {
+  const double t = step.t;
+  const auto& r = step.fired;
+  // Chains first: the floor's decision depends on the chain force above it.
+  for (int k = 1; k < n_; ++k) {
+    if (r[2 * k + 1] == 0 && r[2 * k + 2] == 0 && r[0] == 0) continue;
+    if (modes_[k] == Slip::Stick) {
+      if (r[2 * k + 1] != 0) {
+        modes_[k] = Slip::Forward;
+        y_[ie(k)] = k_.mu_b * load(k, t) / k_.K;
+      } else if (r[2 * k + 2] != 0) {
+        modes_[k] = Slip::Backward;
+        y_[ie(k)] = -k_.mu_b * load(k, t) / k_.K;
+      } else {
+        decide_chain(k, t);
+      }
+    } else if (r[2 * k + 1] != 0) {
+      modes_[k] = Slip::Stick;  // the slider stopped; the chains reform at their current strain
+    } else {
+      decide_chain(k, t);
+    }
+  }
+  if (r[1] != 0 || r[2] != 0 || r[0] != 0) {
+    if (modes_[0] == Slip::Stick && r[1] != 0) modes_[0] = Slip::Forward;
+    else if (modes_[0] == Slip::Stick && r[2] != 0) modes_[0] = Slip::Backward;
+    else if (modes_[0] != Slip::Stick && r[1] != 0) {
+      y_[iu(0)] = 0.0;
+      decide_floor(t);
+    } else if (r[0] != 0 && modes_[0] == Slip::Stick) {
+      decide_floor(t);
+    }
+  }
+  start_phase(t);
+}
+
+Prediction LayeredSimulation::run() {
+  const double T = d_.period_s(), w = d_.omega();
+  const int M = std::max(o_.samples_per_period, 16);
+  const double dt = T / M;
+  std::vector<std::vector<double>> disp(n_);  // per layer, per period
+  std::vector<double> floor_stick;
+  std::vector<std::complex<double>> fundamental(n_);  // of u_k over the last period
+  std::vector<double> mean_abs(n_);
+  std::vector<std::vector<double>> rows;
+  std::vector<std::vector<double>> ends;  // state and modes at every period end
+  auto snapshot = [&]() {
+    std::vector<double> v;
+    for (int k = 0; k < n_; ++k) v.push_back(y_[iu(k)]);
+    for (int k = 1; k < n_; ++k) v.push_back(y_[ie(k)]);
+    for (int k = 0; k < n_; ++k) v.push_back(static_cast<double>(static_cast<int>(modes_[k])));
+    return v;
+  };
+  auto same = [&](const std::vector<double>& a, const std::vector<double>& b) {
+    const double vt = 1e-6 * d_.amplitude_m() * w, et = 1e-6 * d_.amplitude_m();
+    for (int i = 0; i < n_; ++i) if (std::abs(a[i] - b[i]) > vt) return false;
+    for (int i = n_; i < 2 * n_ - 1; ++i) if (std::abs(a[i] - b[i]) > et) return false;
+    for (int i = 2 * n_ - 1; i < 3 * n_ - 1; ++i) if (a[i] != b[i]) return false;
+    return true;
+  };
+
+  decide_floor(0.0);
+  start_phase(0.0);
+  ends.push_back(snapshot());
+  int multiple = 0;
+  for (int p = 0; p < o_.max_periods && multiple == 0; ++p) {
+    const double t_end = (p + 1) * T;
+    std::vector<double> x0(n_);
+    for (int k = 0; k < n_; ++k) x0[k] = y_[ix(k)];
+    std::fill(fundamental.begin(), fundamental.end(), std::complex<double>(0.0));
+    std::fill(mean_abs.begin(), mean_abs.end(), 0.0);
+    double stuck = 0.0;
+    const bool keep = o_.record_trajectory;
+    std::vector<std::vector<double>> period_rows;
+    for (int j = 0; j < M; ++j) {
+      const double ts = p * T + j * dt;
+      // Sample at ts (reached from the previous sample), then integrate to the next one.
+      // Fig. 18's v_p is the lab-frame velocity (the integral of the force on the grains):
+      // amplitude and lag are taken there; its period mean is v_c all the same.
+      for (int k = 0; k < n_; ++k) {
+        const double v = y_[iu(k)] + d_.x_velocity(ts);
+        fundamental[k] += v * std::exp(std::complex<double>(0.0, -w * ts));
+        mean_abs[k] += std::abs(v);
+      }
+      if (keep) {
+        std::vector<double> row{ts, d_.x(ts) * 1e3, d_.x_velocity(ts) * 1e3};
+        for (int k = 0; k < n_; ++k) row.push_back(y_[iu(k)] * 1e3);
+        for (int k = 0; k < n_; ++k) row.push_back((y_[iu(k)] + d_.x_velocity(ts)) * 1e3);
+        period_rows.push_back(std::move(row));
+      }
+      const double target = j + 1 == M ? t_end : ts + dt;
+      while (t_ < target) {
+        const bool was_stuck = modes_[0] == Slip::Stick;
+        const double before = t_;
+        const auto step = cvode_.advance(target, t_end, y_.data());
+        if (was_stuck) stuck += step.t - before;
+        t_ = step.t;
+        if (step.root) handle(step);
+      }
+    }
+    for (int k = 0; k < n_; ++k) disp[k].push_back(y_[ix(k)] - x0[k]);
+    floor_stick.push_back(stuck / T);
+    if (keep) {
+      rows.insert(rows.end(), period_rows.begin(), period_rows.end());
+      const size_t cap = static_cast<size_t>(o_.trajectory_periods) * M;
+      if (rows.size() > cap) rows.erase(rows.begin(), rows.end() - cap);
+    }
+    ends.push_back(snapshot());
+    const int done = p + 1;
+    if (done < o_.min_periods) continue;
+    for (int m = 1; m <= 4 && multiple == 0; ++m)
+      if (done >= m + o_.min_periods - 1 && same(ends[done], ends[done - m])) multiple = m;
+  }
+
+  const int periods = static_cast<int>(floor_stick.size());
+  const int window = multiple > 0 ? multiple : periods - periods / 2;
+  Prediction pred;
+  pred.periods_simulated = periods;
+  pred.steady = multiple > 0;
+  pred.steady_period_multiple = multiple;
+  double weighted = 0.0, stick = 0.0;
+  std::vector<double> vc(n_);
+  for (int k = 0; k < n_; ++k) {
+    for (int i = periods - window; i < periods; ++i) vc[k] += disp[k][i];
+    vc[k] /= window * T;
+    weighted += vc[k] / n_;  // equal masses
+  }
+  for (int i = periods - window; i < periods; ++i) stick += floor_stick[i];
+  pred.stick_fraction = stick / window;
+  pred.conveying_velocity_m_s = weighted;
+  if (multiple == 0) {
+    double var = 0.0;
+    for (int i = periods - window; i < periods; ++i) {
+      double v = 0.0;
+      for (int k = 0; k < n_; ++k) v += disp[k][i] / (n_ * T);
+      var += (v - weighted) * (v - weighted);
+    }
+    pred.period_spread_m_s = window > 1 ? std::sqrt(var / (window - 1)) : 0.0;
+    pred.standard_error_m_s = pred.period_spread_m_s / std::sqrt(static_cast<double>(window));
+  }
+  const FinProfile& fins = s_.trough.fins;
+  pred.tips_crossed_per_period = fins.is_smooth() ? 0.0 : vc[0] * T / fins.pitch_m();
+  pred.vibration_strength = vibration_strength(s_);
+  pred.state = classify_flow(pred.conveying_velocity_m_s);
+  pred.conveying_rate_per_s = conveying_rate_per_s(pred.conveying_velocity_m_s, s_);
+  // Per layer (1 = bottom, as in Fig. 18): v_c, the amplitude of the lab-frame v_p's
+  // fundamental, its mean magnitude, and its phase lag behind the bottom layer (deg and ms).
+  const double phase0 = std::arg(fundamental[0]);
+  for (int k = 0; k < n_; ++k) {
+    const std::string key = "layer" + std::to_string(k + 1) + "_";
+    pred.extra[key + "vc_mm_s"] = vc[k] * 1e3;
+    pred.extra[key + "vp_amplitude_mm_s"] = 2.0 * std::abs(fundamental[k]) / M * 1e3;
+    pred.extra[key + "vp_mean_abs_mm_s"] = mean_abs[k] / M * 1e3;
+    double lag = phase0 - std::arg(fundamental[k]);
+    lag = std::remainder(lag, 2.0 * units::pi);
+    pred.extra[key + "lag_deg"] = units::rad_to_deg(lag);
+    pred.extra[key + "lag_ms"] = lag / w * 1e3;
+  }
+  pred.extra["layers"] = n_;
+  pred.extra["events"] = static_cast<double>(events_);
+  pred.extra["cvode_steps"] = static_cast<double>(cvode_.steps_taken());
+  if (o_.record_trajectory) {
+    pred.trajectory.columns = {"time_s", "trough_x_mm", "trough_v_mm_s"};
+    for (int k = 0; k < n_; ++k)
+      pred.trajectory.columns.push_back("layer" + std::to_string(k + 1) + "_vp_mm_s");
+    for (int k = 0; k < n_; ++k)
+      pred.trajectory.columns.push_back("layer" + std::to_string(k + 1) + "_v_lab_mm_s");
+    pred.trajectory.rows = std::move(rows);
+  }
+  return pred;
+}
+
+}  // namespace
+
+Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& values,
+                                 const PredictOptions& options) const {
+  const ParameterValues p = resolve_parameters(*this, values);
+  const double layers = p.at("layers");
+  if (layers != std::floor(layers))
+    throw_bad_field("layered.layers", layers, "must be a whole number in [1, 20]");
+  if (options.max_periods < options.min_periods || options.min_periods < 1)
+    throw InputError("max_periods must be >= min_periods >= 1");
+  Setup setup;
+  setup.n = static_cast<int>(layers);
+  const double depth = s.bed.effective_depth_m(s.trough);
+  const double thickness = depth / setup.n;
+  setup.m = s.bed.bulk_density_kg_m3(s.material.particle_density_kg_m3) * thickness;
+  setup.K = p.at("shear_modulus_pa") / thickness;
+  setup.C = 2.0 * p.at("chain_damping_ratio") * std::sqrt(setup.K * setup.m);
+  setup.mu_b = p.at("bulk_friction");
+  setup.floor = ratchet_law(s.trough.fins, p.at("wall_friction_factor") * s.material.friction_pw,
+                            p.at("tip_shear_friction"));
+  LayeredSimulation sim(s, setup, options);
+  Prediction pred = sim.run();
+  pred.model = name();
+  pred.extra["chain_frequency_hz"] = std::sqrt(setup.K / setup.m) / (2.0 * units::pi);
+  pred.extra["floor_forward_friction"] = setup.floor.forward;
+  pred.extra["floor_backward_friction"] = setup.floor.backward;
+  return pred;
+}
+
+}  // namespace vibcon
