@@ -1,0 +1,123 @@
+// The layered-slip model: its analytic limits (one layer equals the single body, rigid chains
+// move the bed as one block, the ratchet's onset equals the single body's oracle), the
+// paper's qualitative facts, monotonic trends, event accuracy and bad input.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/input_error.hpp"
+#include "core/units.hpp"
+#include "models/layered.hpp"
+#include "models/registry.hpp"
+#include "models/single_body.hpp"
+
+using namespace vibcon;
+
+namespace {
+
+Prediction layered(const Scenario& s, const ParameterValues& p = {}, PredictOptions o = {}) {
+  return find_model("layered").predict(s, p, o);
+}
+
+Scenario at(double amplitude_mm, double frequency_hz) {
+  Scenario s = paper_scenario();
+  s.drive = Drive(amplitude_mm * 1e-3, frequency_hz);
+  return s;
+}
+
+double layer_vc(const Prediction& p, int k) {
+  return p.extra.at("layer" + std::to_string(k) + "_vc_mm_s");
+}
+
+}  // namespace
+
+TEST_CASE("one layer on a smooth floor equals the single body within 1%") {
+  Scenario s = at(0.2, 70.0);
+  s.trough.fins = FinProfile::smooth();
+  const Prediction one = layered(s, {{"layers", 1.0}});
+  const Prediction body = simulate_single_body(s, {s.material.friction_pw, 0.0}, {});
+  REQUIRE(std::abs(body.conveying_velocity_m_s) > 1e-3);
+  CHECK(one.conveying_velocity_m_s == Approx(body.conveying_velocity_m_s).epsilon(0.01));
+}
+
+TEST_CASE("one layer on the fins starts up the gentle face at the single body's oracle") {
+  // g sin(beta + theta + phi) / cos(beta + phi): the rigid ratchet's forward limit.
+  const Scenario s = paper_scenario();
+  const double phi = std::atan(s.material.friction_pw), beta = std::atan(0.5);
+  const double onset = s.gravity() * std::sin(beta + s.trough.incline_rad + phi) / std::cos(beta + phi);
+  const double f = 40.0, w = 2 * units::pi * f;
+  const Prediction below = layered(at(0.99 * onset / (w * w) * 1e3, f), {{"layers", 1.0}});
+  const Prediction above = layered(at(1.02 * onset / (w * w) * 1e3, f), {{"layers", 1.0}});
+  CHECK(below.stick_fraction == Approx(1.0).margin(1e-9));
+  CHECK(below.conveying_velocity_m_s == 0.0);
+  CHECK(above.stick_fraction < 0.999);
+  CHECK(above.conveying_velocity_m_s > 0.0);
+}
+
+TEST_CASE("infinitely strong chains move the bed as one block") {
+  const Scenario s = paper_scenario();
+  const Prediction block =
+      layered(s, {{"bulk_friction", 50.0}, {"shear_modulus_pa", 1e6}, {"chain_damping_ratio", 1.0}});
+  const Prediction one = layered(s, {{"layers", 1.0}});
+  REQUIRE(one.conveying_velocity_m_s > 1e-3);
+  for (int k = 1; k <= 3; ++k) CHECK(layer_vc(block, k) * 1e-3 == Approx(one.conveying_velocity_m_s).epsilon(0.01));
+  CHECK(std::abs(block.extra.at("layer3_lag_deg")) < 1.0);
+  // whereas the default, soft chains let the top slip behind.
+  CHECK(layer_vc(layered(s), 3) < 0.9 * layer_vc(layered(s), 1));
+}
+
+TEST_CASE("paper facts: State 1 at low Gamma, upper layers slower and lagging, smooth floor State 2") {
+  CHECK(layered(at(0.2, 25.0)).state == FlowState::Stationary);  // Gamma 0.50
+  CHECK(layered(at(0.02, 40.0)).state == FlowState::Stationary);
+  const Prediction p = layered(paper_scenario());  // A = 0.4 mm, f = 40 Hz: State 3 in the DEM
+  CHECK(p.state == FlowState::Conveyed);
+  CHECK(layer_vc(p, 1) > layer_vc(p, 2));
+  CHECK(layer_vc(p, 2) > layer_vc(p, 3));
+  CHECK(p.extra.at("layer2_lag_deg") > 1.0);
+  CHECK(p.extra.at("layer3_lag_deg") > p.extra.at("layer2_lag_deg"));
+  CHECK(p.extra.at("layer3_vp_amplitude_mm_s") < p.extra.at("layer1_vp_amplitude_mm_s"));
+  Scenario smooth = at(0.2, 70.0);
+  smooth.trough.fins = FinProfile::smooth();
+  CHECK(layered(smooth).state == FlowState::DownToBottom);
+}
+
+TEST_CASE("v_c falls as the bed grows deeper and as theta grows") {
+  Scenario s = paper_scenario();
+  double last = 1e9;
+  for (double depth_mm : {0.4, 0.7, 1.4, 2.8}) {
+    s.bed.depth_m = depth_mm * 1e-3;
+    const double v = layered(s).conveying_velocity_m_s;
+    INFO("depth " << depth_mm << " mm: v_c = " << v);
+    CHECK(v < last);
+    last = v;
+  }
+  s = paper_scenario();
+  last = 1e9;
+  for (double theta_deg : {1.0, 3.0, 5.0, 7.0, 9.0}) {
+    s.trough.incline_rad = theta_deg * units::deg;
+    const double v = layered(s).conveying_velocity_m_s;
+    INFO("theta " << theta_deg << " deg: v_c = " << v);
+    CHECK(v < last);
+    last = v;
+  }
+}
+
+TEST_CASE("layered: halving the tolerances changes v_c by less than 1%") {
+  PredictOptions fine;
+  fine.relative_tolerance *= 0.5;
+  fine.absolute_tolerance_scale *= 0.5;
+  for (const Scenario& s : {paper_scenario(), at(0.6, 50.0)}) {
+    const double v = layered(s).conveying_velocity_m_s;
+    REQUIRE(std::abs(v) > 1e-4);
+    CHECK(layered(s, {}, fine).conveying_velocity_m_s == Approx(v).epsilon(0.01));
+  }
+}
+
+TEST_CASE("layered: bad parameters are InputErrors") {
+  const Scenario s = paper_scenario();
+  CHECK_THROWS_AS(layered(s, {{"layers", -1.0}}), InputError);
+  CHECK_THROWS_AS(layered(s, {{"layers", 0.0}}), InputError);
+  CHECK_THROWS_AS(layered(s, {{"layers", 2.5}}), InputError);
+  CHECK_THROWS_AS(layered(s, {{"chain_damping_ratio", 0.0}}), InputError);
+  CHECK_THROWS_AS(layered(s, {{"bulk_friction", -0.2}}), InputError);
+}
