@@ -1,5 +1,6 @@
 # cli: the one `vibcon` executable; thin, every command calls the libraries.
 add_executable(vibcon
+  compare_command.cpp
   main.cpp
   model_options.cpp
   predict_command.cpp

@@ -7,6 +7,7 @@ namespace vibcon::cli {
 
 void register_predict_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
+void register_compare_command(CLI::App& app);
 
 
 }  // namespace vibcon::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   vibcon::cli::register_predict_command(app);
   vibcon::cli::register_sweep_command(app);
+  vibcon::cli::register_compare_command(app);
 
   try {
     app.parse(argc, argv);

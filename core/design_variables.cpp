@@ -50,9 +50,9 @@ void set_design_variable(Scenario& s, const std::string& name, double value) {
   const double h = f.is_smooth() ? 0.4e-3 : f.height_m();
   try {
     if (name == "amplitude_mm") {
-      s.drive = Drive(units::mm_to_m(value), s.drive.frequency_hz(), s.drive.normal());
+      s.drive = drive_at(s, units::mm_to_m(value), s.drive.frequency_hz());
     } else if (name == "frequency_hz") {
-      s.drive = Drive(s.drive.amplitude_m(), value, s.drive.normal());
+      s.drive = drive_at(s, s.drive.amplitude_m(), value);  // the modal Z follows f
     } else if (name == "incline_deg") {
       require_in_open(name, value, -90.0, 90.0);
       s.trough.incline_rad = units::deg_to_rad(value);

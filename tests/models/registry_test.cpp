@@ -33,7 +33,12 @@ TEST_CASE("every model: State 1 far below onset and no drift on a smooth level f
     CHECK(std::isfinite(quiet.conveying_velocity_m_s));
     Scenario level = test::at(0.4, 40.0, 0.0);
     level.trough.fins = FinProfile::smooth();
-    const auto flat = m->predict(level, {}, o);
+    // Symmetry holds without normal motion: a model that owns the trough's modal Z (oblique)
+    // runs it here with its coupling switched off.
+    ParameterValues no_normal_motion;
+    for (const auto& p : m->parameters())
+      if (p.name == "coupling") no_normal_motion[p.name] = 0.0;
+    const auto flat = m->predict(level, no_normal_motion, o);
     // Symmetry: no direction is preferred; the residue is the integration tolerance.
     CHECK(std::abs(flat.conveying_velocity_m_s) < 1e-5 * level.drive.amplitude_m() * level.drive.omega());
   }
