@@ -1,3 +1,5 @@
 # Benchmarks: executables that print figures; not part of the test run.
 add_executable(bench_single_body single_body_bench.cpp)
 target_link_libraries(bench_single_body PRIVATE vibcon_models)
+add_executable(bench_models models_bench.cpp)
+target_link_libraries(bench_models PRIVATE vibcon_models)

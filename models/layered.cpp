@@ -262,7 +262,9 @@ void LayeredSimulation::handle(const CvodeIntegrator::Step& step) {
 
 Prediction LayeredSimulation::run() {
   const double T = d_.period_s(), w = d_.omega();
-  const int M = std::max(o_.samples_per_period, 16);
+  // Samples per period for the fundamental of v_p (lags, amplitudes): 32 resolve it to well
+  // under a degree; a recorded trajectory uses the caller's resolution.
+  const int M = o_.record_trajectory ? std::max(o_.samples_per_period, 16) : 32;
   const double dt = T / M;
   std::vector<std::vector<double>> disp(n_);  // per layer, per period
   std::vector<double> floor_stick;
