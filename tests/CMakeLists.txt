@@ -20,6 +20,3 @@ endforeach()
 if(TARGET vibcon AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
-# The layered/oblique suite, until tests/models/CMakeLists.txt includes it (include_guard
-# keeps it from being defined twice).
-include(${CMAKE_CURRENT_SOURCE_DIR}/models/layered_oblique.cmake OPTIONAL)

@@ -4,3 +4,5 @@ vibcon_add_test_suite(models_tests
   single_body_test.cpp
   sweep_test.cpp
   LIBS vibcon_models)
+# The trough modes, oblique and layered models: their own suite.
+include(${CMAKE_CURRENT_SOURCE_DIR}/layered_oblique.cmake)
