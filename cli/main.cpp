@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   vibcon::cli::register_predict_command(app);
   vibcon::cli::register_sweep_command(app);
   vibcon::cli::register_optimize_command(app);
+  vibcon::cli::register_compare_command(app);
 
   try {
     app.parse(argc, argv);
