@@ -116,13 +116,7 @@ void read_design_file(const std::string& path, DesignProblem& p, SearchSettings&
   k.require_conveying = c.boolean("require_conveying", k.require_conveying);
   c.reject_unknown_keys();
   TomlTable r = top.table("robust");
-  if (r.has("gravities_m_s2")) {
-    const toml::value root = parse_toml_file(path);
-    for (const auto& g : toml::find<std::vector<toml::value>>(root, "robust", "gravities_m_s2"))
-      p.robust_gravities_m_s2.push_back(g.is_integer() ? static_cast<double>(g.as_integer())
-                                                        : g.as_floating());
-    r.optional_number("gravities_m_s2");  // marks the key as known (read above as a list)
-  }
+  if (r.has("gravities_m_s2")) p.robust_gravities_m_s2 = r.numbers("gravities_m_s2");
   p.fin_height_tolerance_mm = r.number("fin_height_tolerance_mm", p.fin_height_tolerance_mm);
   r.reject_unknown_keys();
   TomlTable s = top.table("search");

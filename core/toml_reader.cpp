@@ -62,6 +62,22 @@ double TomlTable::number(const std::string& key, double fallback) {
   return optional_number(key).value_or(fallback);
 }
 
+std::vector<double> TomlTable::numbers(const std::string& key) {
+  const toml::value* v = find(key);
+  std::vector<double> out;
+  if (!v) return out;
+  if (!v->is_array()) throw InputError(where(key) + " must be an array of numbers");
+  for (const auto& item : v->as_array()) {
+    double x;
+    if (item.is_floating()) x = item.as_floating();
+    else if (item.is_integer()) x = static_cast<double>(item.as_integer());
+    else throw InputError(where(key) + " must be an array of numbers");
+    if (!std::isfinite(x)) throw InputError(where(key) + ": every value must be finite");
+    out.push_back(x);
+  }
+  return out;
+}
+
 long TomlTable::integer(const std::string& key, long fallback) {
   const toml::value* v = find(key);
   if (!v) return fallback;

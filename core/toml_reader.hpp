@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <toml.hpp>
 
@@ -20,6 +21,8 @@ class TomlTable {
   double number(const std::string& key, double fallback);
   std::optional<double> optional_number(const std::string& key);
   long integer(const std::string& key, long fallback);
+  // An array of numbers; empty when absent.
+  std::vector<double> numbers(const std::string& key);
   std::string string(const std::string& key, const std::string& fallback);
   bool boolean(const std::string& key, bool fallback);
   // A sub-table; an absent one reads as empty.

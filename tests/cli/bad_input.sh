@@ -95,6 +95,44 @@ expect_rejected "bad axis range" amplitudes sweep --amplitudes-mm 1:0:0.1 -q
 expect_rejected "zero step" amplitudes sweep --amplitudes-mm 0:1:0 -q
 expect_rejected "axis value out of range" amplitude sweep --amplitudes-mm 0.2,-0.1 -q
 expect_rejected "unknown preset" table1-no9 sweep --preset table1-no9 -q
+# Optimize: bad designs are refused before any search and leave no history or plot.
+expect_optimize_rejected() {
+  local name=$1 field=$2
+  shift 2
+  local out="$work/out"
+  rm -rf "$out" && mkdir "$out"
+  local err
+  err=$(cd "$out" && "$vibcon" optimize "$@" --history "$out/h.csv" 2>&1 >/dev/null </dev/null)
+  local rc=$?
+  local files
+  files=$(ls -A "$out")
+  if [ "$rc" -ne 2 ] || [ -n "$files" ] || ! grep -q -- "$field" <<<"$err"; then
+    echo "FAIL: optimize $name: rc=$rc files=[$files] message=[$err]"
+    failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+cat > "$work/fixed_outside.toml" <<'TOML'
+[variables.tan_alpha]
+lower = 1.0
+upper = 3.0
+fixed = 3.5
+TOML
+cat > "$work/design_typo.toml" <<'TOML'
+[constraint]
+max_gamma = 5
+TOML
+expect_optimize_rejected "lower above upper" "lower bound" --free amplitude_mm=1.0:0.5
+expect_optimize_rejected "fixed outside bounds" "outside its bounds" -d "$work/fixed_outside.toml"
+expect_optimize_rejected "stroke below amplitude bound" "max_amplitude_mm" --max-stroke-mm 0.05
+expect_optimize_rejected "incline above its bound" "min_incline_deg" --min-incline-deg 12
+expect_optimize_rejected "band outside frequencies" "frequency band" --band-hz 90:100
+expect_optimize_rejected "unknown variable" "pitch_mm" --free pitch_mm=1:2
+expect_optimize_rejected "unknown objective" "objective" --objective speed
+expect_optimize_rejected "design file typo" "constraint" -d "$work/design_typo.toml"
+expect_optimize_rejected "gravity nan" "robust" --robust-gravities moon,nan
+
 if [ "$(id -u)" -ne 0 ]; then
   expect_predict_rejected "unreadable file" "cannot" --scenario "$work/unreadable.toml"
 fi
