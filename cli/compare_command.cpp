@@ -59,17 +59,8 @@ ParameterValues params_for(const Model& m, const std::vector<std::string>& items
     const std::string model = item.substr(0, dot);
     find_model(model);  // an unknown model is an error even when not compared
     if (model != m.name()) continue;
-    const std::string text = item.substr(eq + 1);
-    size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (text.empty() || used != text.size() || !std::isfinite(v))
-      throw InputError("--param " + item + ": the value must be a finite number");
-    given[item.substr(dot + 1, eq - dot - 1)] = v;
+    given[item.substr(dot + 1, eq - dot - 1)] =
+        parse_finite_number("--param " + item.substr(0, eq), item.substr(eq + 1));
   }
   return resolve_parameters(m, given);
 }

@@ -25,16 +25,7 @@ ParameterValues chosen_parameters(const ModelOptions& o, const Model& model) {
     if (eq == std::string::npos || eq == 0)
       throw InputError("--param " + item + ": expected NAME=VALUE");
     const std::string name = item.substr(0, eq), text = item.substr(eq + 1);
-    size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != text.size() || text.empty() || !std::isfinite(value))
-      throw InputError("--param " + name + " = " + text + ": must be a finite number");
-    given[name] = value;
+    given[name] = parse_finite_number("--param " + name, text);
   }
   return resolve_parameters(model, given);
 }

@@ -50,18 +50,6 @@ struct OptimizeOptionsCli {
   bool json = false;
 };
 
-double parse_number(const std::string& what, const std::string& text) {
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(v))
-    throw InputError(what + " = " + text + ": must be a finite number");
-  return v;
-}
 
 std::vector<double> parse_gravities(const std::string& text) {
   std::vector<double> out;
@@ -70,7 +58,7 @@ std::vector<double> parse_gravities(const std::string& text) {
     if (item == "earth" || item == "moon" || item == "mars")
       out.push_back(environment_for_planet(item).gravity_m_s2);
     else
-      out.push_back(parse_number("--robust-gravities", item));
+      out.push_back(parse_finite_number("--robust-gravities", item));
   }
   return out;
 }
@@ -136,8 +124,8 @@ void apply_flags(const OptimizeOptionsCli& o, DesignProblem& p, SearchSettings& 
     const std::string name = item.substr(0, eq);
     if (!is_design_variable(name)) throw InputError("--free " + item + ": unknown variable " + name);
     DesignVariable& v = variable(p.variables, name);
-    v.lower = parse_number("--free " + name + " lower", item.substr(eq + 1, colon - eq - 1));
-    v.upper = parse_number("--free " + name + " upper", item.substr(colon + 1));
+    v.lower = parse_finite_number("--free " + name + " lower", item.substr(eq + 1, colon - eq - 1));
+    v.upper = parse_finite_number("--free " + name + " upper", item.substr(colon + 1));
     v.fixed.reset();
   }
   for (const auto& item : o.fix) {
@@ -146,7 +134,7 @@ void apply_flags(const OptimizeOptionsCli& o, DesignProblem& p, SearchSettings& 
     const std::string name = item.substr(0, eq);
     if (!is_design_variable(name)) throw InputError("--fix " + item + ": unknown variable " + name);
     DesignVariable& v = variable(p.variables, name);
-    v.fixed = parse_number("--fix " + name, item.substr(eq + 1));
+    v.fixed = parse_finite_number("--fix " + name, item.substr(eq + 1));
     bool had_bounds = v.lower < v.upper;
     if (!had_bounds) v.lower = v.upper = *v.fixed;
   }
@@ -157,8 +145,8 @@ void apply_flags(const OptimizeOptionsCli& o, DesignProblem& p, SearchSettings& 
   if (o.band_hz) {
     const auto colon = o.band_hz->find(':');
     if (colon == std::string::npos) throw InputError("--band-hz " + *o.band_hz + ": expected LOW:HIGH");
-    k.min_frequency_hz = parse_number("--band-hz low", o.band_hz->substr(0, colon));
-    k.max_frequency_hz = parse_number("--band-hz high", o.band_hz->substr(colon + 1));
+    k.min_frequency_hz = parse_finite_number("--band-hz low", o.band_hz->substr(0, colon));
+    k.max_frequency_hz = parse_finite_number("--band-hz high", o.band_hz->substr(colon + 1));
   }
   if (o.min_incline_deg) k.min_incline_deg = *o.min_incline_deg;
   if (o.min_fin_height_particles) k.min_fin_height_particles = *o.min_fin_height_particles;

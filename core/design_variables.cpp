@@ -79,18 +79,12 @@ void set_design_variable(Scenario& s, const std::string& name, double value) {
 
 std::vector<double> parse_axis_values(const std::string& name, const std::string& text) {
   auto number = [&](const std::string& item) {
-    size_t used = 0;
-    double v = 0.0;
     try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && item[used] == ' ') ++used;
-    if (item.empty() || used != item.size() || !std::isfinite(v))
+      return parse_finite_number(name, item);
+    } catch (const InputError&) {
       throw InputError(name + " = \"" + text + "\": \"" + item +
                        "\" is not a number (use start:stop:step, a,b,c or one value)");
-    return v;
+    }
   };
   std::vector<double> values;
   if (text.find(':') != std::string::npos) {

@@ -24,6 +24,20 @@ void throw_bad_field(const std::string& field, const std::string& value,
   throw InputError(field + " = " + value + ": " + requirement);
 }
 
+double parse_finite_number(const std::string& field, const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  while (used < text.size() && text[used] == ' ') ++used;
+  if (text.empty() || used != text.size() || !std::isfinite(v))
+    throw InputError(field + " = " + text + ": must be a finite number");
+  return v;
+}
+
 void require_finite(const std::string& field, double value) {
   if (!std::isfinite(value)) throw_bad_field(field, value, "must be a finite number");
 }

@@ -24,4 +24,8 @@ void require_non_negative(const std::string& field, double value);
 void require_in_closed(const std::string& field, double value, double lo, double hi);
 void require_in_open(const std::string& field, double value, double lo, double hi);
 
+// The whole of `text` as a finite number; InputError "<field> = <text>: must be a finite
+// number" otherwise (trailing characters, NaN and infinities included).
+double parse_finite_number(const std::string& field, const std::string& text);
+
 }  // namespace vibcon
