@@ -3,6 +3,7 @@ add_executable(vibcon
   compare_command.cpp
   main.cpp
   model_options.cpp
+  models_command.cpp
   optimize_command.cpp
   predict_command.cpp
   result_output.cpp

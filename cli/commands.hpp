@@ -9,5 +9,6 @@ void register_predict_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
 void register_optimize_command(CLI::App& app);
 void register_compare_command(CLI::App& app);
+void register_models_command(CLI::App& app);
 
 }  // namespace vibcon::cli

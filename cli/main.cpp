@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   vibcon::cli::register_sweep_command(app);
   vibcon::cli::register_optimize_command(app);
   vibcon::cli::register_compare_command(app);
+  vibcon::cli::register_models_command(app);
 
   try {
     app.parse(argc, argv);
