@@ -37,6 +37,10 @@ void validate(const Trough& t) {
   require_positive("trough.length_mm", units::m_to_mm(t.length_m));
   require_positive("trough.width_mm", units::m_to_mm(t.width_m));
   require_in_open("trough.incline_deg", units::rad_to_deg(t.incline_rad), -90.0, 90.0);
+  require_non_negative("trough.cover_height_mm", units::m_to_mm(t.cover_height_m));
+  if (t.cover_height_m > 0.0 && t.cover_height_m <= t.fins.height_m())
+    throw_bad_field("trough.cover_height_mm", units::m_to_mm(t.cover_height_m),
+                    "must be 0 (no cover) or above the fin tips");
   if (!t.fins.is_smooth() && t.fins.pitch_m() > t.length_m)
     throw_bad_field("fins.height_mm", units::m_to_mm(t.fins.height_m()),
                     "gives a fin pitch longer than the trough");

@@ -23,6 +23,8 @@ void read_trough(TomlTable t, TomlTable fins_table, Trough& trough) {
   trough.length_m = mm_to_m(t.number("length_mm", m_to_mm(trough.length_m)));
   trough.width_m = mm_to_m(t.number("width_mm", m_to_mm(trough.width_m)));
   trough.incline_rad = deg_to_rad(t.number("incline_deg", rad_to_deg(trough.incline_rad)));
+  trough.cover_height_m = mm_to_m(t.number("cover_height_mm", m_to_mm(trough.cover_height_m)));
+  trough.discharge_open = t.boolean("discharge_open", trough.discharge_open);
   t.reject_unknown_keys();
 
   const FinProfile& d = trough.fins;
@@ -145,7 +147,9 @@ nlohmann::json scenario_to_json(const Scenario& s) {
       {"trough",
        {{"length_mm", m_to_mm(s.trough.length_m)},
         {"width_mm", m_to_mm(s.trough.width_m)},
-        {"incline_deg", rad_to_deg(s.trough.incline_rad)}}},
+        {"incline_deg", rad_to_deg(s.trough.incline_rad)},
+        {"cover_height_mm", m_to_mm(s.trough.cover_height_m)},
+        {"discharge_open", s.trough.discharge_open}}},
       {"fins", fins},
       {"drive",
        {{"amplitude_mm", m_to_mm(s.drive.amplitude_m())},

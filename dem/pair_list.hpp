@@ -1,0 +1,39 @@
+// Verlet pair list from linked cells. Each build wraps periodic positions, drops removed
+// particles, sorts the particles by cell (neighbours sit close in memory), lists every pair
+// closer than r_i + r_j + skin once (i < j, each row sorted by j: the canonical contact order)
+// and carries the tangential history of every live contact over by particle id.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "dem/particles.hpp"
+#include "dem/vec3.hpp"
+
+namespace vibcon::dem {
+
+// The simulation box for cell binning and minimum images. Non-periodic axes are bounded by
+// the particles themselves.
+struct PeriodicBox {
+  bool periodic_x = false, periodic_y = false;
+  double lo_x = 0.0, length_x = 0.0;
+  double lo_y = 0.0, length_y = 0.0;
+};
+
+class PairList {
+ public:
+  // Rebuilds the list; keep (optional, one flag per particle) removes particles first.
+  void build(Particles& p, const PeriodicBox& box, double skin_m,
+             const std::vector<char>* keep = nullptr);
+
+  std::size_t pair_count() const { return partner.size(); }
+
+  // Row i: pairs offset[i] .. offset[i+1]-1 with partners partner[c] > i.
+  std::vector<std::int32_t> offset, partner;
+  // Tangential displacement of each pair's contact, as seen from its row particle i.
+  std::vector<V3> xi;
+  // Transposed rows: the pairs in which particle k is the partner, in increasing i.
+  std::vector<std::int32_t> t_offset, t_pair, t_row;
+  std::uint64_t builds = 0;
+};
+
+}  // namespace vibcon::dem

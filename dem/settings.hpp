@@ -1,0 +1,50 @@
+// The DEM's numerical and set-up choices (what the scenario does not describe): time step,
+// neighbour skin, blow-up limits, hopper, settling, periodic cell, measurement window.
+// Geometry, material, drive and bed come from the core Scenario only.
+#pragma once
+#include <string>
+
+#include "dem/contact_law.hpp"
+
+namespace vibcon {
+struct Scenario;
+}
+
+namespace vibcon::dem {
+
+struct DemSettings {
+  // Time step: time_step_s when > 0, else rayleigh_fraction * eq. (10).
+  double rayleigh_fraction = 0.25;
+  double time_step_s = 0.0;
+  // A step is refused unless a Hertz contact at the expected impact speed spans this many steps.
+  double min_steps_per_contact = 10.0;
+  // Verlet skin as a fraction of the largest particle diameter.
+  double skin_fraction = 0.2;
+  // Blow-up: overlap beyond this fraction of the smaller radius stops the run.
+  double max_overlap_fraction = 0.2;
+  RollingModel rolling_model = RollingModel::RelativeSpin;
+
+  // Hopper above the middle of the trough: a vertical cylinder filled on a jittered lattice.
+  double hopper_radius_m = 1.0e-3;
+  double hopper_max_height_m = 20.0e-3;  // more particles than this holds is an input error
+  double hopper_center_x_m = 0.0;
+  // Settled when the mean kinetic energy per particle stays below ratio * m g d for hold_time.
+  double settle_ke_ratio = 1e-5;
+  double settle_hold_time_s = 5e-3;
+  double settle_max_time_s = 2.0;
+
+  // Periodic cell instead of the heap: x over whole fin pitches, y over periodic_width_m; the
+  // bed depth (above the valley floor) is the scenario's bed.depth_mm.
+  bool periodic = false;
+  int periodic_pitches = 3;
+  double periodic_width_m = 1.0e-3;
+
+  // v_c statistics skip the first periods (the heap's start-up transient).
+  int transient_periods = 2;
+};
+
+void validate(const DemSettings& d, const Scenario& s);
+const char* rolling_model_name(RollingModel m);
+RollingModel rolling_model_from_name(const std::string& name);  // InputError when unknown
+
+}  // namespace vibcon::dem

@@ -1,0 +1,328 @@
+// The DEM time step: velocity Verlet, the contact loops and blow-up detection.
+#include "dem/system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace vibcon::dem {
+
+DemSystem::DemSystem(const Scenario& s, const DemSettings& d, double time_step_s)
+    : scenario_(s),
+      settings_(d),
+      dt_(time_step_s),
+      walls_(s, d.periodic),
+      pp_(particle_particle_constants(s.material)),
+      pw_(particle_wall_constants(s.material)),
+      gravity_{s.gravity_along(), 0.0, s.gravity_normal()},
+      skin_m_(d.skin_fraction * s.bed.diameter_max_m) {
+  if (d.periodic) {
+    const double pitch = s.trough.fins.is_smooth() ? 1e-3 : s.trough.fins.pitch_m();
+    box_.periodic_x = box_.periodic_y = true;
+    box_.length_x = d.periodic_pitches * pitch;
+    box_.lo_x = -0.5 * box_.length_x;
+    box_.length_y = d.periodic_width_m;
+    box_.lo_y = -0.5 * box_.length_y;
+  }
+}
+
+void DemSystem::initialise() {
+  rebuild(nullptr);
+  compute_forces(0.0);
+}
+
+void DemSystem::rebuild(const std::vector<char>* keep) {
+  const double t0 = omp_get_wtime();
+  pairs_.build(particles_, box_, skin_m_, keep);
+  const std::size_t m = pairs_.pair_count(), n = particles_.size();
+  pair_force_.resize(m);
+  pair_torque_i_.resize(m);
+  pair_torque_j_.resize(m);
+  pair_normal_.resize(m);
+  wall_force_.resize(n);
+  wall_torque_.resize(n);
+  leaving_.assign(n, 0);
+  times_.neighbours += omp_get_wtime() - t0;
+}
+
+void DemSystem::fail(std::size_t i, const std::string& what, const std::string& cause) const {
+  const Particles& p = particles_;
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "DEM blow-up at t = " << time() << " s (step " << steps_ << "): particle " << p.id[i]
+      << " " << what << " at (" << p.x[i] * 1e3 << ", " << p.y[i] * 1e3 << ", " << p.z[i] * 1e3
+      << ") mm with speed " << norm(p.velocity(i)) << " m/s. Likely cause: " << cause;
+  throw BlowUp(msg.str());
+}
+
+void DemSystem::compute_forces(double history_dt) {
+  Particles& p = particles_;
+  const long n = static_cast<long>(p.size());
+  const double t = time();
+  const double X = trough_x(t), Z = trough_z(t);
+  const V3 wall_v{trough_vx(t), 0.0, trough_vz(t)};
+  const double dt = dt_;
+  const double max_frac = settings_.max_overlap_fraction;
+  const bool relative_spin = settings_.rolling_model == RollingModel::RelativeSpin;
+  const bool per_x = box_.periodic_x, per_y = box_.periodic_y;
+  const double lx = box_.length_x, ly = box_.length_y;
+  const ContactConstants pp = pp_, pw = pw_;
+
+  // Pair contacts: each pair writes only its own slots.
+  double t0 = omp_get_wtime();
+  long bad_pair = std::numeric_limits<long>::max();
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min : bad_pair)
+  for (long i = 0; i < n; ++i) {
+    const V3 xi_pos{p.x[i], p.y[i], p.z[i]};
+    const V3 vi{p.vx[i], p.vy[i], p.vz[i]};
+    const V3 wi{p.wx[i], p.wy[i], p.wz[i]};
+    const double ri = p.radius[i], mi = p.mass[i], inv_ii = p.inv_inertia[i];
+    for (std::int32_t c = pairs_.offset[i]; c < pairs_.offset[i + 1]; ++c) {
+      const std::int32_t j = pairs_.partner[c];
+      V3 dvec{xi_pos.x - p.x[j], xi_pos.y - p.y[j], xi_pos.z - p.z[j]};
+      if (per_x) {
+        if (dvec.x > 0.5 * lx) dvec.x -= lx;
+        else if (dvec.x < -0.5 * lx) dvec.x += lx;
+      }
+      if (per_y) {
+        if (dvec.y > 0.5 * ly) dvec.y -= ly;
+        else if (dvec.y < -0.5 * ly) dvec.y += ly;
+      }
+      const double rj = p.radius[j];
+      const double rs = ri + rj;
+      const double d2 = norm2(dvec);
+      if (d2 >= rs * rs) {
+        pairs_.xi[c] = V3{};  // the contact ended: its history is reset
+        pair_force_[c] = pair_torque_i_[c] = pair_torque_j_[c] = V3{};
+        pair_normal_[c] = 0.0;
+        continue;
+      }
+      const double d = std::sqrt(d2);
+      const V3 nrm = (1.0 / d) * dvec;
+      const double delta = rs - d;
+      if (delta > max_frac * std::min(ri, rj)) bad_pair = std::min(bad_pair, static_cast<long>(c));
+      const double mj = p.mass[j];
+      const double r_eff = ri * rj / rs;
+      const double m_eff = mi * mj / (mi + mj);
+      const V3 wj{p.wx[j], p.wy[j], p.wz[j]};
+      const V3 v_rel = vi - V3{p.vx[j], p.vy[j], p.vz[j]} - cross(ri * wi + rj * wj, nrm);
+      const ContactForce cf = hertz_mindlin(pp, r_eff, m_eff, delta, nrm, v_rel, pairs_.xi[c], history_dt);
+      const V3 arm = cross(nrm, cf.force);
+      V3 ti = -ri * arm, tj = -rj * arm;
+      if (pp.rolling > 0.0) {
+        const double inv_ij = p.inv_inertia[j];
+        if (relative_spin) {
+          const V3 tr = rolling_torque(pp.rolling, cf.normal, ri, wi - wj, ri * inv_ii + rj * inv_ij, dt);
+          ti += tr;
+          tj -= (rj / ri) * tr;
+        } else {
+          ti += rolling_torque(pp.rolling, cf.normal, ri, wi, ri * inv_ii, dt);
+          tj += rolling_torque(pp.rolling, cf.normal, rj, wj, rj * inv_ij, dt);
+        }
+      }
+      pair_force_[c] = cf.force;
+      pair_torque_i_[c] = ti;
+      pair_torque_j_[c] = tj;
+      pair_normal_[c] = cf.normal;
+    }
+  }
+  double t1 = omp_get_wtime();
+  times_.contacts += t1 - t0;
+
+  // Wall contacts, per particle, with the history matched by wall feature.
+  long bad_wall = std::numeric_limits<long>::max();
+  long degenerate = std::numeric_limits<long>::max();
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min : bad_wall, degenerate)
+  for (long k = 0; k < n; ++k) {
+    const double r = p.radius[k];
+    const V3 q{p.x[k] - X, p.y[k], p.z[k] - Z};
+    WallContact wc[max_wall_contacts];
+    const int m = walls_.contacts(q, r, wc, max_wall_contacts);
+    std::int64_t* keys = &p.wall_key[k * max_wall_contacts];
+    V3* xis = &p.wall_xi[k * max_wall_contacts];
+    if (m > max_wall_contacts) {
+      degenerate = std::min(degenerate, k);
+      continue;
+    }
+    std::int64_t new_keys[max_wall_contacts];
+    V3 new_xi[max_wall_contacts];
+    V3 f{}, tq{};
+    const V3 v{p.vx[k], p.vy[k], p.vz[k]}, w{p.wx[k], p.wy[k], p.wz[k]};
+    for (int a = 0; a < m; ++a) {
+      V3 xi{};
+      for (int s = 0; s < max_wall_contacts; ++s)
+        if (keys[s] == wc[a].key) xi = xis[s];
+      if (wc[a].overlap > max_frac * r) bad_wall = std::min(bad_wall, k);
+      const V3 nrm = wc[a].normal;
+      const V3 v_rel = v - wall_v - r * cross(w, nrm);
+      const ContactForce cf = hertz_mindlin(pw, r, p.mass[k], wc[a].overlap, nrm, v_rel, xi, history_dt);
+      f += cf.force;
+      tq += -r * cross(nrm, cf.force);
+      tq += rolling_torque(pw.rolling, cf.normal, r, w, r * p.inv_inertia[k], dt);
+      new_keys[a] = wc[a].key;
+      new_xi[a] = xi;
+    }
+    for (int s = 0; s < max_wall_contacts; ++s) {
+      keys[s] = s < m ? new_keys[s] : -1;
+      xis[s] = s < m ? new_xi[s] : V3{};
+    }
+    wall_force_[k] = f;
+    wall_torque_[k] = tq;
+  }
+  double t2 = omp_get_wtime();
+  times_.walls += t2 - t1;
+  if (degenerate != std::numeric_limits<long>::max())
+    fail(degenerate, "touches more wall features than a sphere can",
+         "a particle larger than the fin geometry allows, or deep inside a wall");
+  if (bad_wall != std::numeric_limits<long>::max())
+    fail(bad_wall, "overlaps a wall by more than the allowed fraction of its radius",
+         "an impact faster than the time step resolves, or a particle pushed into the floor; "
+         "lower the time step");
+  if (bad_pair != std::numeric_limits<long>::max()) {
+    const auto c = static_cast<std::int32_t>(bad_pair);
+    const auto row = std::upper_bound(pairs_.offset.begin(), pairs_.offset.end(), c) -
+                     pairs_.offset.begin() - 1;
+    fail(static_cast<std::size_t>(row),
+         "overlaps particle " + std::to_string(p.id[pairs_.partner[c]]) +
+             " by more than the allowed fraction of the radius",
+         "an impact faster than the time step resolves, or overlapping initial positions; "
+         "lower the time step");
+  }
+}
+
+void DemSystem::step() {
+  Particles& p = particles_;
+  const long n = static_cast<long>(p.size());
+  const double dt = dt_, half = 0.5 * dt_;
+  const V3 g = gravity_;
+  const double limit2 = 0.25 * skin_m_ * skin_m_;
+
+  // Kick (half) and drift.
+  double t0 = omp_get_wtime();
+  int moved = 0;
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : moved)
+  for (long i = 0; i < n; ++i) {
+    const double im = p.inv_mass[i], ii = p.inv_inertia[i];
+    p.vx[i] += half * (p.fx[i] * im + g.x);
+    p.vy[i] += half * (p.fy[i] * im + g.y);
+    p.vz[i] += half * (p.fz[i] * im + g.z);
+    p.wx[i] += half * p.tx[i] * ii;
+    p.wy[i] += half * p.ty[i] * ii;
+    p.wz[i] += half * p.tz[i] * ii;
+    p.x[i] += dt * p.vx[i];
+    p.y[i] += dt * p.vy[i];
+    p.z[i] += dt * p.vz[i];
+    const double ddx = p.x[i] - p.ref_x[i], ddy = p.y[i] - p.ref_y[i], ddz = p.z[i] - p.ref_z[i];
+    if (ddx * ddx + ddy * ddy + ddz * ddz > limit2) moved = 1;
+  }
+  ++steps_;
+  const double t = time();
+  const double X = trough_x(t), Z = trough_z(t);
+
+  // Escapes and discharges (serial: cheap, and it keeps the first offender well defined).
+  const bool per = settings_.periodic;
+  const double hl = walls_.half_length_m(), hw = walls_.half_width_m();
+  std::size_t leaving = 0;
+  for (long i = 0; i < n; ++i) {
+    const double xl = p.x[i] - X, zl = p.z[i] - Z, r = p.radius[i];
+    if (!std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] + p.wx[i] + p.wy[i] + p.wz[i]))
+      fail(i, "has a non-finite position or velocity", "an unstable time step (lower it)");
+    if (walls_.discharged(xl)) {
+      leaving_[i] = 1;
+      ++leaving;
+      continue;
+    }
+    const bool out_z = zl < -2.0 * r || zl > ceiling_m_;
+    const bool out_xy = !per && (std::abs(xl) > hl + 2.0 * r || std::abs(p.y[i]) > hw + 2.0 * r);
+    if (out_z || out_xy)
+      fail(i, "left the trough", "it passed through a wall: an impact faster than the time "
+                                 "step resolves, or a wall missing from the set-up");
+  }
+  double t1 = omp_get_wtime();
+  times_.integration += t1 - t0;
+
+  if (leaving) {
+    std::vector<char> keep(n, 1);
+    for (long i = 0; i < n; ++i) {
+      if (!leaving_[i]) continue;
+      keep[i] = 0;
+      ++discharged_count_;
+      discharged_mass_ += p.mass[i];
+    }
+    rebuild(&keep);
+  } else if (moved) {
+    rebuild(nullptr);
+  }
+
+  compute_forces(dt);
+
+  // Gather each particle's contacts in canonical order, then the second half kick.
+  double t2 = omp_get_wtime();
+  const long m = static_cast<long>(p.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long k = 0; k < m; ++k) {
+    V3 f{}, tq{};
+    for (std::int32_t c = pairs_.offset[k]; c < pairs_.offset[k + 1]; ++c) {
+      f += pair_force_[c];
+      tq += pair_torque_i_[c];
+    }
+    for (std::int32_t s = pairs_.t_offset[k]; s < pairs_.t_offset[k + 1]; ++s) {
+      const std::int32_t c = pairs_.t_pair[s];
+      f -= pair_force_[c];
+      tq += pair_torque_j_[c];
+    }
+    f += wall_force_[k];
+    tq += wall_torque_[k];
+    p.fx[k] = f.x;
+    p.fy[k] = f.y;
+    p.fz[k] = f.z;
+    p.tx[k] = tq.x;
+    p.ty[k] = tq.y;
+    p.tz[k] = tq.z;
+    const double im = p.inv_mass[k], ii = p.inv_inertia[k];
+    p.vx[k] += half * (f.x * im + g.x);
+    p.vy[k] += half * (f.y * im + g.y);
+    p.vz[k] += half * (f.z * im + g.z);
+    p.wx[k] += half * tq.x * ii;
+    p.wy[k] += half * tq.y * ii;
+    p.wz[k] += half * tq.z * ii;
+  }
+  times_.integration += omp_get_wtime() - t2;
+}
+
+double DemSystem::kinetic_energy() const {
+  const Particles& p = particles_;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double inertia = 1.0 / p.inv_inertia[i];
+    e += 0.5 * p.mass[i] * norm2(p.velocity(i)) + 0.5 * inertia * norm2(p.spin(i));
+  }
+  return e;
+}
+
+DemSystem::Counters DemSystem::counters() const {
+  return {time_origin_, steps_, discharged_count_, discharged_mass_, drive_active_, ceiling_m_};
+}
+
+void DemSystem::restore(const Counters& c, PairList pairs) {
+  time_origin_ = c.time_origin;
+  steps_ = c.steps;
+  discharged_count_ = c.discharged_count;
+  discharged_mass_ = c.discharged_mass;
+  drive_active_ = c.drive_active;
+  ceiling_m_ = c.ceiling;
+  pairs_ = std::move(pairs);
+  const std::size_t m = pairs_.pair_count(), n = particles_.size();
+  pair_force_.assign(m, V3{});
+  pair_torque_i_.assign(m, V3{});
+  pair_torque_j_.assign(m, V3{});
+  pair_normal_.assign(m, 0.0);
+  wall_force_.assign(n, V3{});
+  wall_torque_.assign(n, V3{});
+  leaving_.assign(n, 0);
+}
+
+}  // namespace vibcon::dem

@@ -1,0 +1,125 @@
+// The DEM state and its time step: particles, pair list, walls moving with the drive, and the
+// velocity-Verlet integration of translation and rotation. One step is
+//   kick (half) + drift -> [rebuild the pair list if a particle moved half the skin]
+//   -> pair contacts -> wall contacts -> gather + kick (half).
+// Each contact writes only its own slots and each particle gathers its contacts in the
+// canonical order, so the result does not depend on the number of threads.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/scenario.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/pair_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/settings.hpp"
+#include "dem/walls.hpp"
+
+namespace vibcon::dem {
+
+// A run that went unphysical: the message names the particle, the time and the likely cause.
+class BlowUp : public std::runtime_error {
+ public:
+  explicit BlowUp(const std::string& message) : std::runtime_error(message) {}
+};
+
+// Wall-clock seconds spent in each part of the step (for the benchmark).
+struct PhaseTimes {
+  double contacts = 0.0, walls = 0.0, neighbours = 0.0, integration = 0.0;
+};
+
+class DemSystem {
+ public:
+  DemSystem(const Scenario& s, const DemSettings& d, double time_step_s);
+
+  Particles& particles() { return particles_; }
+  const Particles& particles() const { return particles_; }
+  const Scenario& scenario() const { return scenario_; }
+  const DemSettings& settings() const { return settings_; }
+  const TroughWalls& walls() const { return walls_; }
+  const PairList& pairs() const { return pairs_; }
+
+  double time_step() const { return dt_; }
+  double time() const { return time_origin_ + static_cast<double>(steps_) * dt_; }
+  std::uint64_t steps() const { return steps_; }
+  // The drive moves the trough only while active (off while the heap settles). Restarting
+  // the clock puts t = 0 at the current state.
+  void set_drive_active(bool active) { drive_active_ = active; }
+  bool drive_active() const { return drive_active_; }
+  void restart_clock() {
+    time_origin_ = 0.0;
+    steps_ = 0;
+  }
+  // Highest z a particle may reach before it counts as escaped.
+  void set_ceiling(double z_m) { ceiling_m_ = z_m; }
+
+  double trough_x(double t) const { return drive_active_ ? scenario_.drive.x(t) : 0.0; }
+  double trough_vx(double t) const { return drive_active_ ? scenario_.drive.x_velocity(t) : 0.0; }
+  double trough_z(double t) const { return drive_active_ ? scenario_.drive.z(t) : 0.0; }
+  double trough_vz(double t) const { return drive_active_ ? scenario_.drive.z_velocity(t) : 0.0; }
+  V3 gravity() const { return gravity_; }
+  const PeriodicBox& box() const { return box_; }
+
+  // Builds the pair list and evaluates the forces of the current state without advancing any
+  // contact history: call once before the first step.
+  void initialise();
+  void step();
+  void set_threads(int threads) { threads_ = threads; }
+
+  double kinetic_energy() const;  // translation + rotation, J
+  std::size_t discharged_count() const { return discharged_count_; }
+  double discharged_mass() const { return discharged_mass_; }
+  PhaseTimes phase_times() const { return times_; }
+  void reset_phase_times() { times_ = {}; }
+
+  // Per-pair results of the last force evaluation (for outputs): force on the row particle
+  // and its signed normal part.
+  const std::vector<V3>& pair_force() const { return pair_force_; }
+  const std::vector<double>& pair_normal() const { return pair_normal_; }
+
+  // State that the checkpoint needs beyond the particles and pairs.
+  struct Counters {
+    double time_origin;
+    std::uint64_t steps;
+    std::uint64_t discharged_count;
+    double discharged_mass;
+    bool drive_active;
+    double ceiling;
+  };
+  Counters counters() const;
+  void restore(const Counters& c, PairList pairs);
+
+ private:
+  void rebuild(const std::vector<char>* keep);
+  void compute_forces(double history_dt);
+  [[noreturn]] void fail(std::size_t i, const std::string& what, const std::string& cause) const;
+
+  Scenario scenario_;
+  DemSettings settings_;
+  double dt_;
+  TroughWalls walls_;
+  ContactConstants pp_, pw_;
+  V3 gravity_;
+  PeriodicBox box_;
+  double skin_m_;
+  double ceiling_m_ = 1.0;
+  int threads_ = 1;
+
+  Particles particles_;
+  PairList pairs_;
+  std::vector<V3> pair_force_, pair_torque_i_, pair_torque_j_;
+  std::vector<double> pair_normal_;
+  std::vector<V3> wall_force_, wall_torque_;
+  std::vector<char> leaving_;
+
+  double time_origin_ = 0.0;
+  std::uint64_t steps_ = 0;
+  bool drive_active_ = false;
+  std::size_t discharged_count_ = 0;
+  double discharged_mass_ = 0.0;
+  PhaseTimes times_;
+};
+
+}  // namespace vibcon::dem

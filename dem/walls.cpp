@@ -1,0 +1,98 @@
+// Sphere-wall contact geometry for the finned floor and the plane walls of the trough.
+#include "dem/walls.hpp"
+
+#include <cmath>
+
+#include "core/scenario.hpp"
+
+namespace vibcon::dem {
+
+TroughWalls::TroughWalls(const Scenario& s, bool periodic)
+    : fins_(s.trough.fins),
+      half_length_(0.5 * s.trough.length_m),
+      half_width_(0.5 * s.trough.width_m),
+      cover_height_(s.trough.cover_height_m),
+      periodic_(periodic),
+      discharge_open_(s.trough.discharge_open && !periodic) {
+  if (!fins_.is_smooth()) {
+    // The two faces of period 0 as core describes them; every other period is a shift by k p.
+    const auto faces = fins_.faces_of_period(0);
+    auto segment = [](const Face& f) {
+      return Segment{f.begin.x(), f.begin.y(), f.tangent.x(), f.tangent.y(),
+                     f.normal.x(), f.normal.y(), (f.end - f.begin).norm()};
+    };
+    steep_ = segment(faces[0]);
+    gentle_ = segment(faces[1]);
+    pitch_ = fins_.pitch_m();
+    fin_height_ = fins_.height_m();
+  }
+}
+
+namespace {
+inline void push(WallContact* out, int& n, int capacity, std::int64_t key, V3 normal,
+                 double overlap) {
+  if (n < capacity) out[n] = {key, normal, overlap};
+  ++n;
+}
+}  // namespace
+
+int TroughWalls::floor_contacts(V3 q, double r, WallContact* out, int n, int capacity) const {
+  if (fins_.is_smooth()) {
+    if (q.z < r) push(out, n, capacity, flat_floor, {0.0, 0.0, 1.0}, r - q.z);
+    return n;
+  }
+  if (q.z - r >= fin_height_) return n;  // above every fin tip: no floor contact
+  const long k0 = static_cast<long>(std::floor(q.x / pitch_));
+  const double u = q.x - static_cast<double>(k0) * pitch_;  // position within period k0
+  // Candidate faces: the gentle face before tip k0, both faces of k0, the steep face after tip
+  // k0+1. A sphere smaller than either face run cannot reach any other face.
+  struct Candidate {
+    const Segment* seg;
+    long k;
+  };
+  const Candidate cand[4] = {{&gentle_, k0 - 1}, {&steep_, k0}, {&gentle_, k0}, {&steep_, k0 + 1}};
+  for (const Candidate& c : cand) {
+    const double px = u - static_cast<double>(c.k - k0) * pitch_ - c.seg->bx;
+    const double pz = q.z - c.seg->bz;
+    const double s = px * c.seg->tx + pz * c.seg->tz;
+    if (!(s > 0.0 && s < c.seg->length)) continue;
+    const double d = px * c.seg->nx + pz * c.seg->nz;
+    if (d < r && d > -r) {
+      const std::int64_t key =
+          floor_key_base + 4 * (c.k + (1L << 30)) + (c.seg == &steep_ ? 0 : 1);
+      push(out, n, capacity, key, {c.seg->nx, 0.0, c.seg->nz}, r - d);
+    }
+  }
+  // Fin tips k0 and k0+1: a convex edge, touched where the sphere projects past the end of
+  // both faces that meet there; the normal is radial from the edge.
+  for (long k = k0; k <= k0 + 1; ++k) {
+    const double px = u - static_cast<double>(k - k0) * pitch_;  // relative to the tip
+    const double pz = q.z - fin_height_;
+    const bool past_steep = px * steep_.tx + pz * steep_.tz <= 0.0;
+    const bool past_gentle = px * gentle_.tx + pz * gentle_.tz >= 0.0;
+    if (!past_steep || !past_gentle) continue;
+    const double d2 = px * px + pz * pz;
+    if (d2 < r * r && d2 > 0.0) {
+      const double d = std::sqrt(d2);
+      push(out, n, capacity, floor_key_base + 4 * (k + (1L << 30)) + 2, {px / d, 0.0, pz / d},
+           r - d);
+    }
+  }
+  return n;
+}
+
+int TroughWalls::contacts(V3 q, double r, WallContact* out, int capacity) const {
+  int n = floor_contacts(q, r, out, 0, capacity);
+  if (!periodic_) {
+    if (q.y - r < -half_width_) push(out, n, capacity, side_minus_y, {0, 1, 0}, r - (q.y + half_width_));
+    if (q.y + r > half_width_) push(out, n, capacity, side_plus_y, {0, -1, 0}, r - (half_width_ - q.y));
+    if (q.x - r < -half_length_) push(out, n, capacity, end_minus_x, {1, 0, 0}, r - (q.x + half_length_));
+    if (!discharge_open_ && q.x + r > half_length_)
+      push(out, n, capacity, end_plus_x, {-1, 0, 0}, r - (half_length_ - q.x));
+  }
+  if (cover_height_ > 0.0 && q.z + r > cover_height_)
+    push(out, n, capacity, cover, {0, 0, -1}, r - (cover_height_ - q.z));
+  return n;
+}
+
+}  // namespace vibcon::dem

@@ -1,0 +1,65 @@
+// The trough's walls for the DEM, in the trough's own frame (moving with the drive): the finned
+// floor as an exact analytic surface built from core's FinProfile (faces, fin-tip edges; the
+// valley corner is covered by its two faces, so a sphere resting in a valley touches both), the
+// side walls, the end walls, the optional cover and the optional open discharge end.
+// A smooth floor is the same code with a flat profile. Periodic mode drops side and end walls.
+#pragma once
+#include <cstdint>
+
+#include "core/fin_profile.hpp"
+#include "dem/vec3.hpp"
+
+namespace vibcon {
+struct Scenario;
+}
+
+namespace vibcon::dem {
+
+struct WallContact {
+  std::int64_t key;  // names the wall feature, so a contact keeps its history across steps
+  V3 normal;         // unit, from the wall toward the particle centre
+  double overlap;    // > 0
+};
+
+class TroughWalls {
+ public:
+  // periodic: no side or end walls (the cell is periodic in x and y).
+  TroughWalls(const Scenario& s, bool periodic);
+
+  // Contacts of a sphere of radius r at local position q (trough frame: position minus the
+  // trough's displacement). Writes up to `capacity` contacts, returns how many there are
+  // (a count above capacity means the geometry is degenerate for this particle).
+  int contacts(V3 q, double r, WallContact* out, int capacity) const;
+
+  // True when a particle at local x has left through the open discharge end.
+  bool discharged(double local_x) const { return discharge_open_ && local_x > half_length_; }
+
+  double half_length_m() const { return half_length_; }
+  double half_width_m() const { return half_width_; }
+  double cover_height_m() const { return cover_height_; }
+  bool periodic() const { return periodic_; }
+  const FinProfile& fins() const { return fins_; }
+
+  // Keys of the plane walls; floor features use keys >= floor_key_base.
+  enum PlaneKey : std::int64_t {
+    side_minus_y = 0, side_plus_y, end_minus_x, end_plus_x, cover, flat_floor,
+    floor_key_base = 16
+  };
+
+ private:
+  struct Segment {
+    double bx, bz;  // begin point (period 0)
+    double tx, tz;  // unit tangent
+    double nx, nz;  // unit outward normal
+    double length;
+  };
+  int floor_contacts(V3 q, double r, WallContact* out, int n, int capacity) const;
+
+  FinProfile fins_;
+  Segment steep_{}, gentle_{};
+  double pitch_ = 0.0, fin_height_ = 0.0;
+  double half_length_, half_width_, cover_height_;
+  bool periodic_, discharge_open_;
+};
+
+}  // namespace vibcon::dem

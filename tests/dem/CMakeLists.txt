@@ -1,0 +1,3 @@
+vibcon_add_test_suite(dem_tests
+  contact_test.cpp
+  LIBS vibcon_dem)
