@@ -1,10 +1,11 @@
 # cli: the one `vibcon` executable; thin, every command calls the libraries.
 add_executable(vibcon
+  dem_command.cpp
   main.cpp
   model_options.cpp
   predict_command.cpp
   result_output.cpp
   scenario_options.cpp
 )
-target_link_libraries(vibcon PRIVATE vibcon_models CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_link_libraries(vibcon PRIVATE vibcon_models vibcon_dem CLI11::CLI11 OpenMP::OpenMP_CXX)
 install(TARGETS vibcon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,6 +6,7 @@
 namespace vibcon::cli {
 
 void register_predict_command(CLI::App& app);
+void register_dem_command(CLI::App& app);
 
 
 }  // namespace vibcon::cli

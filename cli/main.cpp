@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
                                         vibcon::vibcon_commit() + ")");
   app.require_subcommand(1);
   vibcon::cli::register_predict_command(app);
+  vibcon::cli::register_dem_command(app);
 
   try {
     app.parse(argc, argv);

@@ -1,11 +1,16 @@
 # dem: the embedded soft-sphere DEM of the finned trough.
 add_library(vibcon_dem
+  checkpoint.cpp
   contact_law.cpp
   preparation.cpp
+  probes.cpp
+  progress.cpp
+  run.cpp
   pair_list.cpp
   particles.cpp
   settings.cpp
   system.cpp
   time_step.cpp
+  vtk_writer.cpp
   walls.cpp)
 target_link_libraries(vibcon_dem PUBLIC vibcon_core OpenMP::OpenMP_CXX)

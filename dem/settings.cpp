@@ -71,3 +71,26 @@ void validate(const DemSettings& d, const Scenario& s) {
 }
 
 }  // namespace vibcon::dem
+
+namespace vibcon::dem {
+
+nlohmann::json settings_to_json(const DemSettings& d) {
+  return {{"rayleigh_fraction", d.rayleigh_fraction},
+          {"time_step_s", d.time_step_s},
+          {"min_steps_per_contact", d.min_steps_per_contact},
+          {"skin_fraction", d.skin_fraction},
+          {"max_overlap_fraction", d.max_overlap_fraction},
+          {"rolling_model", rolling_model_name(d.rolling_model)},
+          {"hopper_radius_mm", units::m_to_mm(d.hopper_radius_m)},
+          {"hopper_max_height_mm", units::m_to_mm(d.hopper_max_height_m)},
+          {"hopper_center_x_mm", units::m_to_mm(d.hopper_center_x_m)},
+          {"settle_ke_ratio", d.settle_ke_ratio},
+          {"settle_hold_time_s", d.settle_hold_time_s},
+          {"settle_max_time_s", d.settle_max_time_s},
+          {"periodic", d.periodic},
+          {"periodic_pitches", d.periodic_pitches},
+          {"periodic_width_mm", units::m_to_mm(d.periodic_width_m)},
+          {"transient_periods", d.transient_periods}};
+}
+
+}  // namespace vibcon::dem

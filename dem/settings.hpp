@@ -48,3 +48,9 @@ const char* rolling_model_name(RollingModel m);
 RollingModel rolling_model_from_name(const std::string& name);  // InputError when unknown
 
 }  // namespace vibcon::dem
+
+#include <nlohmann/json.hpp>
+namespace vibcon::dem {
+// Every setting, with its unit in its key, for result files and set-up hashes.
+nlohmann::json settings_to_json(const DemSettings& d);
+}  // namespace vibcon::dem

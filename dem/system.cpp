@@ -143,6 +143,16 @@ void DemSystem::compute_forces(double history_dt) {
     const int m = walls_.contacts(q, r, wc, max_wall_contacts);
     std::int64_t* keys = &p.wall_key[k * max_wall_contacts];
     V3* xis = &p.wall_xi[k * max_wall_contacts];
+    if (m == 0) {
+      // Most particles touch no wall: clear a stale history once and skip the rest.
+      if (keys[0] != -1)
+        for (int s = 0; s < max_wall_contacts; ++s) {
+          keys[s] = -1;
+          xis[s] = V3{};
+        }
+      wall_force_[k] = wall_torque_[k] = V3{};
+      continue;
+    }
     if (m > max_wall_contacts) {
       degenerate = std::min(degenerate, k);
       continue;
@@ -153,7 +163,7 @@ void DemSystem::compute_forces(double history_dt) {
     const V3 v{p.vx[k], p.vy[k], p.vz[k]}, w{p.wx[k], p.wy[k], p.wz[k]};
     for (int a = 0; a < m; ++a) {
       V3 xi{};
-      for (int s = 0; s < max_wall_contacts; ++s)
+      for (int s = 0; s < max_wall_contacts && keys[s] != -1; ++s)
         if (keys[s] == wc[a].key) xi = xis[s];
       if (wc[a].overlap > max_frac * r) bad_wall = std::min(bad_wall, k);
       const V3 nrm = wc[a].normal;
@@ -165,7 +175,8 @@ void DemSystem::compute_forces(double history_dt) {
       new_keys[a] = wc[a].key;
       new_xi[a] = xi;
     }
-    for (int s = 0; s < max_wall_contacts; ++s) {
+    // Slots are filled from the front, so the first empty one ends the old list.
+    for (int s = 0; s < max_wall_contacts && (s < m || keys[s] != -1); ++s) {
       keys[s] = s < m ? new_keys[s] : -1;
       xis[s] = s < m ? new_xi[s] : V3{};
     }
@@ -200,10 +211,17 @@ void DemSystem::step() {
   const V3 g = gravity_;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
 
-  // Kick (half) and drift.
+  // Kick (half) and drift, with the checks for escapes and discharges.
   double t0 = omp_get_wtime();
+  ++steps_;
+  const double t = time();
+  const double X = trough_x(t), Z = trough_z(t);
+  const bool per = settings_.periodic;
+  const double hl = walls_.half_length_m(), hw = walls_.half_width_m(), ceiling = ceiling_m_;
   int moved = 0;
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : moved)
+  long leaving = 0;
+  long bad = std::numeric_limits<long>::max();
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : moved) reduction(+ : leaving) reduction(min : bad)
   for (long i = 0; i < n; ++i) {
     const double im = p.inv_mass[i], ii = p.inv_inertia[i];
     p.vx[i] += half * (p.fx[i] * im + g.x);
@@ -217,29 +235,24 @@ void DemSystem::step() {
     p.z[i] += dt * p.vz[i];
     const double ddx = p.x[i] - p.ref_x[i], ddy = p.y[i] - p.ref_y[i], ddz = p.z[i] - p.ref_z[i];
     if (ddx * ddx + ddy * ddy + ddz * ddz > limit2) moved = 1;
-  }
-  ++steps_;
-  const double t = time();
-  const double X = trough_x(t), Z = trough_z(t);
-
-  // Escapes and discharges (serial: cheap, and it keeps the first offender well defined).
-  const bool per = settings_.periodic;
-  const double hl = walls_.half_length_m(), hw = walls_.half_width_m();
-  std::size_t leaving = 0;
-  for (long i = 0; i < n; ++i) {
-    const double xl = p.x[i] - X, zl = p.z[i] - Z, r = p.radius[i];
-    if (!std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] + p.wx[i] + p.wy[i] + p.wz[i]))
-      fail(i, "has a non-finite position or velocity", "an unstable time step (lower it)");
+    const double xl = p.x[i] - X, zl = p.z[i] - Z, r2 = 2.0 * p.radius[i];
     if (walls_.discharged(xl)) {
       leaving_[i] = 1;
       ++leaving;
       continue;
     }
-    const bool out_z = zl < -2.0 * r || zl > ceiling_m_;
-    const bool out_xy = !per && (std::abs(xl) > hl + 2.0 * r || std::abs(p.y[i]) > hw + 2.0 * r);
-    if (out_z || out_xy)
-      fail(i, "left the trough", "it passed through a wall: an impact faster than the time "
-                                 "step resolves, or a wall missing from the set-up");
+    // NaN fails every comparison, so "not inside" catches it too.
+    const bool inside_z = zl >= -r2 && zl <= ceiling;
+    const bool inside_xy = per || (std::abs(xl) <= hl + r2 && std::abs(p.y[i]) <= hw + r2);
+    const bool finite = std::isfinite(p.vx[i] + p.vy[i] + p.vz[i] + p.wx[i] + p.wy[i] + p.wz[i]);
+    if (!(inside_z && inside_xy && finite)) bad = std::min(bad, i);
+  }
+  if (bad != std::numeric_limits<long>::max()) {
+    const auto i = static_cast<std::size_t>(bad);
+    if (!std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] + p.wx[i] + p.wy[i] + p.wz[i]))
+      fail(i, "has a non-finite position or velocity", "an unstable time step (lower it)");
+    fail(i, "left the trough", "it passed through a wall: an impact faster than the time "
+                               "step resolves, or a wall missing from the set-up");
   }
   double t1 = omp_get_wtime();
   times_.integration += t1 - t0;

@@ -1,0 +1,297 @@
+// The DEM run: validation, preparation, vibration loop, outputs and checkpoints.
+#include "dem/run.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "core/metrics.hpp"
+#include "core/provenance.hpp"
+#include "core/scenario_io.hpp"
+#include "core/text_file.hpp"
+#include "core/units.hpp"
+#include "dem/binary_io.hpp"
+#include "dem/checkpoint.hpp"
+#include "dem/preparation.hpp"
+#include "dem/probes.hpp"
+#include "dem/progress.hpp"
+#include "dem/system.hpp"
+#include "dem/time_step.hpp"
+#include "dem/vtk_writer.hpp"
+
+namespace vibcon::dem {
+
+namespace fs = std::filesystem;
+
+void validate(const RunOptions& o) {
+  require_positive("--duration-s", o.duration_s);
+  if (o.output_dir.empty()) throw InputError("--output-dir: must be given");
+  require_positive("--output-interval-s", o.output_interval_s);
+  require_non_negative("--vtk-interval-s", o.vtk_interval_s);
+  require_non_negative("--checkpoint-interval-s", o.checkpoint_interval_s);
+  if (o.threads < 1 || o.threads > 256) throw_bad_field("--threads", o.threads, "must be in [1, 256]");
+  if (o.resume && !o.settled_path.empty())
+    throw InputError("--resume and --settled exclude each other (a resumed run has its own state)");
+}
+
+namespace {
+
+std::string fnv_hash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  std::ostringstream out;
+  out << std::hex << std::setw(16) << std::setfill('0') << h;
+  return out.str();
+}
+
+}  // namespace
+
+std::string preparation_hash(const Scenario& s, const DemSettings& d, std::uint64_t seed) {
+  nlohmann::json j = scenario_to_json(s);
+  j.erase("name");
+  j.erase("drive");
+  nlohmann::json dj = settings_to_json(d);
+  dj.erase("transient_periods");
+  return fnv_hash(j.dump() + dj.dump() + std::to_string(seed));
+}
+
+namespace {
+
+std::string vibration_hash(const Scenario& s, const DemSettings& d, const RunOptions& o,
+                           const std::string& prep) {
+  nlohmann::json j = scenario_to_json(s);
+  j.erase("name");
+  std::ostringstream iv;
+  iv << std::setprecision(17) << o.output_interval_s << ' ' << o.vtk_interval_s << ' '
+     << o.checkpoint_interval_s;
+  return fnv_hash(prep + j.dump() + settings_to_json(d).dump() + iv.str());
+}
+
+std::uint64_t steps_for(double interval_s, double dt) {
+  return interval_s > 0.0 ? std::max<std::uint64_t>(1, std::llround(interval_s / dt)) : 0;
+}
+
+// What the run keeps beyond the DEM state, saved in every checkpoint.
+struct RunState {
+  std::vector<Sample> rows;
+  double wall_time_s = 0.0;
+  SettleReport settle;
+  double repose_deg = std::nan("");
+  std::string settled_from;
+
+  std::string save(const Probes& probes) const {
+    ByteWriter w;
+    probes.save(w);
+    w.put_vector(rows);
+    w.put(wall_time_s);
+    w.put(settle);
+    w.put(repose_deg);
+    w.put_string(settled_from);
+    return w.bytes();
+  }
+  void load(const std::string& bytes, Probes& probes) {
+    ByteReader r(bytes);
+    probes.load(r);
+    rows = r.get_vector<Sample>();
+    wall_time_s = r.get<double>();
+    settle = r.get<SettleReport>();
+    repose_deg = r.get<double>();
+    settled_from = r.get_string();
+  }
+};
+
+void write_timeseries(const fs::path& path, const std::vector<Sample>& rows) {
+  AtomicFile f(path);
+  auto& out = f.stream();
+  const auto& names = sample_column_names();
+  for (int c = 0; c < Sample::columns; ++c) out << (c ? "," : "") << names[c];
+  out << '\n' << std::setprecision(17);
+  for (const Sample& s : rows) {
+    for (int c = 0; c < Sample::columns; ++c) out << (c ? "," : "") << s.v[c];
+    out << '\n';
+  }
+  f.commit();
+}
+
+std::string vtk_name(const char* what, std::uint64_t index) {
+  std::ostringstream n;
+  n << what << '_' << std::setw(6) << std::setfill('0') << index << ".vtk";
+  return n.str();
+}
+
+double drop_height(const Scenario& s) {
+  return s.trough.fins.is_smooth() ? 0.0 : s.trough.fins.height_m();
+}
+
+}  // namespace
+
+nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions& o) {
+  // --- Validate everything before writing anything.
+  validate(s);
+  validate(d, s);
+  validate(o);
+  const fs::path dir(o.output_dir);
+  const fs::path ckpt_path = dir / checkpoint_file;
+  if (!o.resume && (fs::exists(ckpt_path) || fs::exists(dir / result_file)))
+    throw InputError("--output-dir " + o.output_dir +
+                     " already holds a run: give --resume to continue it or another directory");
+  if (o.resume && !fs::exists(ckpt_path))
+    throw InputError("--resume: no checkpoint " + ckpt_path.string() + " to continue from");
+
+  const double dt_planned = d.time_step_s > 0.0 ? d.time_step_s : d.rayleigh_fraction * rayleigh_time_step(s);
+  DemSystem sys(s, d, dt_planned);
+  sys.set_threads(o.threads);
+  const std::string prep_hash = preparation_hash(s, d, o.seed);
+  const std::string vib_hash = vibration_hash(s, d, o, prep_hash);
+  Probes probes(0, s.drive.period_s(), d.transient_periods);
+  RunState state;
+  bool need_settling = false;
+  double hopper_top = 0.0;
+  if (o.resume) {
+    const CheckpointInfo info = load_checkpoint(ckpt_path.string(), sys, "vibrating", vib_hash);
+    probes = Probes(0, s.drive.period_s(), d.transient_periods);
+    state.load(info.run_state, probes);
+  } else if (!o.settled_path.empty()) {
+    const CheckpointInfo info = load_checkpoint(o.settled_path, sys, "settled", prep_hash);
+    ByteReader r(info.run_state);
+    state.settle = r.get<SettleReport>();
+    state.repose_deg = r.get<double>();
+    state.settled_from = o.settled_path;
+  } else {
+    hopper_top = d.periodic ? generate_periodic_bed(sys, o.seed) : generate_hopper(sys, o.seed);
+    need_settling = true;
+  }
+  // The step must resolve the pour (from the hopper top) and the vibration (the drive's speed
+  // plus a fall from a fin tip).
+  checked_time_step(s, d, std::max(hopper_top, drop_height(s)));
+
+  fs::create_directories(dir);
+  if (o.vtk_interval_s > 0.0) fs::create_directories(dir / "vtk");
+  omp_set_num_threads(o.threads);
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  // --- Preparation: pour and settle, save the settled state.
+  if (need_settling) {
+    sys.initialise();
+    ProgressBar bar("settling", d.settle_max_time_s, o.quiet);
+    state.settle = settle(sys, hopper_top, [&](double t) { bar.update(t, sys.steps()); });
+    bar.finish();
+    if (!d.periodic) state.repose_deg = repose_angle_deg(sys);
+    ByteWriter w;
+    w.put(state.settle);
+    w.put(state.repose_deg);
+    save_checkpoint((dir / settled_file).string(), sys, "settled", prep_hash, w.bytes());
+    state.settled_from = (dir / settled_file).string();
+  }
+
+  // --- Vibration.
+  if (!o.resume) {
+    sys.set_drive_active(true);
+    sys.restart_clock();
+    probes = Probes(static_cast<std::size_t>(s.bed.particle_count) > sys.particles().size()
+                        ? static_cast<std::size_t>(s.bed.particle_count)
+                        : sys.particles().size(),
+                    s.drive.period_s(), d.transient_periods);
+    probes.start(sys);
+    state.rows.push_back(probes.sample(sys));
+  }
+  const double dt = sys.time_step();
+  const std::uint64_t total = std::llround(o.duration_s / dt);
+  const std::uint64_t n_out = steps_for(o.output_interval_s, dt);
+  const std::uint64_t n_vtk = steps_for(o.vtk_interval_s, dt);
+  const std::uint64_t n_ckpt = steps_for(o.checkpoint_interval_s, dt);
+  const double wall_before = state.wall_time_s;
+  auto elapsed_wall = [&] {
+    return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  if (n_vtk && sys.steps() == 0) {
+    write_particles_vtk(dir / "vtk" / vtk_name("particles", 0), sys);
+    write_contacts_vtk(dir / "vtk" / vtk_name("contacts", 0), sys);
+    write_trough_vtk(dir / "vtk" / vtk_name("trough", 0), sys);
+  }
+  ProgressBar bar("vibrating", total * dt, o.quiet);
+  double last_good_checkpoint = -1.0;
+  try {
+    while (sys.steps() < total) {
+      sys.step();
+      probes.after_step(sys);
+      const std::uint64_t k = sys.steps();
+      if (k % n_out == 0) state.rows.push_back(probes.sample(sys));
+      if (n_vtk && k % n_vtk == 0) {
+        write_particles_vtk(dir / "vtk" / vtk_name("particles", k / n_vtk), sys);
+        write_contacts_vtk(dir / "vtk" / vtk_name("contacts", k / n_vtk), sys);
+        write_trough_vtk(dir / "vtk" / vtk_name("trough", k / n_vtk), sys);
+      }
+      if (n_ckpt && k % n_ckpt == 0) {
+        state.wall_time_s = elapsed_wall();
+        save_checkpoint(ckpt_path.string(), sys, "vibrating", vib_hash, state.save(probes));
+        write_timeseries(dir / timeseries_file, state.rows);
+        last_good_checkpoint = sys.time();
+      }
+      if ((k & 255) == 0) bar.update(sys.time(), k);
+    }
+  } catch (const BlowUp& e) {
+    bar.finish();
+    std::ostringstream msg;
+    msg << e.what() << ". "
+        << (last_good_checkpoint >= 0.0 ? "The last good checkpoint, " + ckpt_path.string() +
+                                              " (t = " + std::to_string(last_good_checkpoint) + " s), is kept"
+                                        : std::string("No vibrating checkpoint was written yet"));
+    throw BlowUp(msg.str());
+  }
+  bar.finish();
+  state.wall_time_s = elapsed_wall();
+  if (n_ckpt) save_checkpoint(ckpt_path.string(), sys, "vibrating", vib_hash, state.save(probes));
+  write_timeseries(dir / timeseries_file, state.rows);
+
+  // --- Result.
+  const Probes::Stats st = probes.measured();
+  const FlowState flow = classify_flow(st.mean);
+  nlohmann::json per_period = nlohmann::json::array();
+  for (double v : probes.period_vc()) per_period.push_back(v * 1e3);
+  const double steps_done = static_cast<double>(sys.steps());
+  nlohmann::json result = {
+      {"conveying_velocity_mm_s", st.mean * 1e3},
+      {"conveying_velocity_stddev_mm_s", st.stddev * 1e3},
+      {"conveying_velocity_min_mm_s", st.min * 1e3},
+      {"conveying_velocity_max_mm_s", st.max * 1e3},
+      {"measured_periods", st.periods},
+      {"transient_periods_skipped", std::min<std::size_t>(d.transient_periods, probes.period_vc().size())},
+      {"period_conveying_velocity_mm_s", per_period},
+      {"flow_state", state_number(flow)},
+      {"flow_state_description", state_description(flow)},
+      {"vibration_strength", vibration_strength(s)},
+      {"vibrated_time_s", sys.time()},
+      {"particles_initial", s.bed.particle_count},
+      {"particles_final", sys.particles().size()},
+      {"discharged_particles", sys.discharged_count()},
+      {"discharged_mass_kg", sys.discharged_mass()},
+      {"steps", sys.steps()},
+      {"time_step_s", dt},
+      {"rayleigh_time_step_s", rayleigh_time_step(s)},
+      {"wall_time_s", state.wall_time_s},
+      {"particle_steps_per_s", state.wall_time_s > 0 ? steps_done * static_cast<double>(sys.particles().size()) /
+                                                           state.wall_time_s
+                                                     : 0.0},
+      {"threads", o.threads},
+      {"settled_from", state.settled_from},
+      {"settle_time_s", state.settle.time_s},
+      {"settle_kinetic_energy_ratio", state.settle.ke_ratio},
+      {"dem_settings", settings_to_json(d)},
+      {"scenario", scenario_to_json(s)},
+      {"provenance", provenance(s, o.seed)},
+  };
+  if (std::isfinite(state.repose_deg)) result["repose_angle_deg"] = state.repose_deg;
+  write_file_atomically(dir / result_file, result.dump(2) + "\n");
+  return result;
+}
+
+}  // namespace vibcon::dem
