@@ -2,4 +2,5 @@ vibcon_add_test_suite(dem_tests
   contact_test.cpp
   conservation_test.cpp
   incline_test.cpp
+  run_test.cpp
   LIBS vibcon_dem)

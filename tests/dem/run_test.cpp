@@ -1,0 +1,153 @@
+// Whole runs on a small heap: pouring settles and gives a heap with an angle of repose;
+// the run is deterministic (same seed: identical; 1 and 2 threads: identical); a checkpoint
+// resumed continues bit for bit; bad input writes nothing.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "dem/checkpoint.hpp"
+#include "dem/preparation.hpp"
+#include "dem/run.hpp"
+#include "dem/system.hpp"
+#include "dem/time_step.hpp"
+#include "dem_test_support.hpp"
+
+using namespace vibcon;
+using namespace vibcon::dem;
+namespace fs = std::filesystem;
+
+namespace {
+
+// 150 spheres of a softer sand (G / 10: a 3x longer step) poured on the paper's fins.
+Scenario small_scenario() {
+  Scenario s = paper_scenario();
+  s.material.particle_shear_modulus_pa = 5e6;
+  s.bed.particle_count = 150;
+  s.trough.length_m = 10e-3;
+  s.trough.width_m = 2e-3;
+  return s;
+}
+
+DemSettings small_settings() {
+  DemSettings d;
+  d.hopper_radius_m = 0.4e-3;
+  d.settle_ke_ratio = 1e-4;
+  d.settle_hold_time_s = 1e-3;
+  d.settle_max_time_s = 0.5;
+  d.transient_periods = 0;
+  return d;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vibcon_dem_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string file_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+RunOptions options(const fs::path& dir, double duration_s, int threads) {
+  RunOptions o;
+  o.output_dir = dir.string();
+  o.duration_s = duration_s;
+  o.output_interval_s = 2e-4;
+  o.checkpoint_interval_s = 2e-3;
+  o.threads = threads;
+  o.seed = 5;
+  o.quiet = true;
+  return o;
+}
+
+// Every particle array of a saved state, for bitwise comparison.
+std::string state_bytes(const fs::path& ckpt, const Scenario& s, const DemSettings& d,
+                        const std::string& kind, const std::string& hash) {
+  DemSystem sys(s, d, checked_time_step(s, d, 1e-3));
+  load_checkpoint(ckpt.string(), sys, kind, hash);
+  const Particles& p = sys.particles();
+  std::string b;
+  for (const auto* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz})
+    b.append(reinterpret_cast<const char*>(a->data()), a->size() * sizeof(double));
+  b.append(reinterpret_cast<const char*>(sys.pairs().xi.data()), sys.pairs().xi.size() * sizeof(V3));
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("a poured heap settles and has an angle of repose") {
+  const Scenario s = small_scenario();
+  const DemSettings d = small_settings();
+  DemSystem sys(s, d, checked_time_step(s, d, 5e-3));
+  const double top = generate_hopper(sys, 3);
+  sys.initialise();
+  const SettleReport rep = settle(sys, top, {});
+  CHECK(rep.ke_ratio < d.settle_ke_ratio);
+  const double angle = repose_angle_deg(sys);
+  INFO("angle of repose " << angle << " deg after " << rep.time_s << " s");
+  // A frictional heap (mu_s 0.6, mu_r 0.075) stands well above a flat spill and below a wall.
+  CHECK(angle > 12.0);
+  CHECK(angle < 40.0);
+}
+
+TEST_CASE("DEM runs are deterministic, across thread counts too, and resume bit for bit") {
+  const Scenario s = small_scenario();
+  const DemSettings d = small_settings();
+  const fs::path a = fresh_dir("a"), b = fresh_dir("b"), c = fresh_dir("c");
+  run_dem(s, d, options(a, 6e-3, 1));
+  run_dem(s, d, options(b, 6e-3, 2));
+  // Interrupted at 2 ms (the first checkpoint) and resumed to 6 ms.
+  run_dem(s, d, options(c, 2e-3, 2));
+  RunOptions resume = options(c, 6e-3, 2);
+  resume.resume = true;
+  run_dem(s, d, resume);
+
+  const std::string series = file_text(a / timeseries_file);
+  CHECK(series.size() > 1000);
+  CHECK(series == file_text(b / timeseries_file));
+  CHECK(series == file_text(c / timeseries_file));
+  const std::string prep = preparation_hash(s, d, 5);
+  CHECK(state_bytes(a / settled_file, s, d, "settled", prep) ==
+        state_bytes(b / settled_file, s, d, "settled", prep));
+  // The vibrating states carry the run's hash; read it from the file they were saved under.
+  DemSystem probe(s, d, checked_time_step(s, d, 1e-3));
+  CHECK_THROWS_AS(load_checkpoint((a / checkpoint_file).string(), probe, "vibrating", "wrong"), InputError);
+}
+
+TEST_CASE("a different seed gives a different heap") {
+  const Scenario s = small_scenario();
+  const DemSettings d = small_settings();
+  DemSystem one(s, d, 1e-6), two(s, d, 1e-6);
+  generate_hopper(one, 1);
+  generate_hopper(two, 2);
+  CHECK(one.particles().x != two.particles().x);
+}
+
+TEST_CASE("bad DEM input is refused before anything is written") {
+  const Scenario s = small_scenario();
+  const fs::path dir = fresh_dir("bad");
+  {
+    DemSettings d = small_settings();
+    d.hopper_max_height_m = 0.3e-3;  // one layer: 150 spheres do not fit
+    CHECK_THROWS_AS(run_dem(s, d, options(dir, 1e-3, 1)), InputError);
+  }
+  {
+    DemSettings d = small_settings();
+    d.time_step_s = 1e-5;  // far above the Hertz contact time / 10
+    CHECK_THROWS_AS(run_dem(s, d, options(dir, 1e-3, 1)), InputError);
+  }
+  {
+    RunOptions o = options(dir, -1.0, 1);
+    CHECK_THROWS_AS(run_dem(s, small_settings(), o), InputError);
+    o = options(dir, 1e-3, 1);
+    o.resume = true;  // nothing to resume
+    CHECK_THROWS_AS(run_dem(s, small_settings(), o), InputError);
+  }
+  CHECK_FALSE(fs::exists(dir));
+}
