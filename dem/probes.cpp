@@ -97,8 +97,21 @@ Sample Probes::sample(const DemSystem& sys) const {
     for (std::size_t k = lo; k < hi; ++k) s += p.vx[order[k]];
     layer[l] = hi > lo ? s / static_cast<double>(hi - lo) - vt : 0.0;
   }
+  // Contacts from the geometry, not from the last force evaluation: a state just loaded from
+  // a checkpoint has positions but no evaluated forces yet.
   std::size_t contacts = 0;
-  for (double f : sys.pair_normal()) contacts += f != 0.0;
+  const PairList& pl = sys.pairs();
+  const PeriodicBox& box = sys.box();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::int32_t c = pl.offset[i]; c < pl.offset[i + 1]; ++c) {
+      const std::int32_t j = pl.partner[c];
+      double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+      const double dz = p.z[i] - p.z[j];
+      if (box.periodic_x) dx -= box.length_x * std::round(dx / box.length_x);
+      if (box.periodic_y) dy -= box.length_y * std::round(dy / box.length_y);
+      const double rs = p.radius[i] + p.radius[j];
+      contacts += dx * dx + dy * dy + dz * dz < rs * rs;
+    }
   Sample s;
   s.v = {t,
          sys.trough_x(t),

@@ -4,11 +4,38 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 namespace vibcon::dem {
+
+namespace {
+
+constexpr long none = std::numeric_limits<long>::max();
+
+// Static partition over `threads`; a plain loop for one thread (an OpenMP region costs a
+// futex round trip per step even when it runs serially). Bodies write only their own slots,
+// so the result does not depend on the partition.
+template <class Body>
+void parallel_for(long n, int threads, Body&& body) {
+  if (threads <= 1) {
+    for (long i = 0; i < n; ++i) body(i);
+    return;
+  }
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long i = 0; i < n; ++i) body(i);
+}
+
+// Keeps the smallest index flagged by any thread (flags are rare: blow-ups only).
+void flag_min(std::atomic<long>& slot, long value) {
+  long cur = slot.load(std::memory_order_relaxed);
+  while (value < cur && !slot.compare_exchange_weak(cur, value, std::memory_order_relaxed)) {
+  }
+}
+
+}  // namespace
 
 DemSystem::DemSystem(const Scenario& s, const DemSettings& d, double time_step_s)
     : scenario_(s),
@@ -73,9 +100,8 @@ void DemSystem::compute_forces(double history_dt) {
 
   // Pair contacts: each pair writes only its own slots.
   double t0 = omp_get_wtime();
-  long bad_pair = std::numeric_limits<long>::max();
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min : bad_pair)
-  for (long i = 0; i < n; ++i) {
+  std::atomic<long> bad_pair{none};
+  parallel_for(n, threads_, [&](long i) {
     const V3 xi_pos{p.x[i], p.y[i], p.z[i]};
     const V3 vi{p.vx[i], p.vy[i], p.vz[i]};
     const V3 wi{p.wx[i], p.wy[i], p.wz[i]};
@@ -103,7 +129,7 @@ void DemSystem::compute_forces(double history_dt) {
       const double d = std::sqrt(d2);
       const V3 nrm = (1.0 / d) * dvec;
       const double delta = rs - d;
-      if (delta > max_frac * std::min(ri, rj)) bad_pair = std::min(bad_pair, static_cast<long>(c));
+      if (delta > max_frac * std::min(ri, rj)) flag_min(bad_pair, c);
       const double mj = p.mass[j];
       const double r_eff = ri * rj / rs;
       const double m_eff = mi * mj / (mi + mj);
@@ -128,15 +154,13 @@ void DemSystem::compute_forces(double history_dt) {
       pair_torque_j_[c] = tj;
       pair_normal_[c] = cf.normal;
     }
-  }
+  });
   double t1 = omp_get_wtime();
   times_.contacts += t1 - t0;
 
   // Wall contacts, per particle, with the history matched by wall feature.
-  long bad_wall = std::numeric_limits<long>::max();
-  long degenerate = std::numeric_limits<long>::max();
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min : bad_wall, degenerate)
-  for (long k = 0; k < n; ++k) {
+  std::atomic<long> bad_wall{none}, degenerate{none};
+  parallel_for(n, threads_, [&](long k) {
     const double r = p.radius[k];
     const V3 q{p.x[k] - X, p.y[k], p.z[k] - Z};
     WallContact wc[max_wall_contacts];
@@ -151,11 +175,11 @@ void DemSystem::compute_forces(double history_dt) {
           xis[s] = V3{};
         }
       wall_force_[k] = wall_torque_[k] = V3{};
-      continue;
+      return;
     }
     if (m > max_wall_contacts) {
-      degenerate = std::min(degenerate, k);
-      continue;
+      flag_min(degenerate, k);
+      return;
     }
     std::int64_t new_keys[max_wall_contacts];
     V3 new_xi[max_wall_contacts];
@@ -165,7 +189,7 @@ void DemSystem::compute_forces(double history_dt) {
       V3 xi{};
       for (int s = 0; s < max_wall_contacts && keys[s] != -1; ++s)
         if (keys[s] == wc[a].key) xi = xis[s];
-      if (wc[a].overlap > max_frac * r) bad_wall = std::min(bad_wall, k);
+      if (wc[a].overlap > max_frac * r) flag_min(bad_wall, k);
       const V3 nrm = wc[a].normal;
       const V3 v_rel = v - wall_v - r * cross(w, nrm);
       const ContactForce cf = hertz_mindlin(pw, r, p.mass[k], wc[a].overlap, nrm, v_rel, xi, history_dt);
@@ -182,18 +206,18 @@ void DemSystem::compute_forces(double history_dt) {
     }
     wall_force_[k] = f;
     wall_torque_[k] = tq;
-  }
+  });
   double t2 = omp_get_wtime();
   times_.walls += t2 - t1;
-  if (degenerate != std::numeric_limits<long>::max())
+  if (degenerate != none)
     fail(degenerate, "touches more wall features than a sphere can",
          "a particle larger than the fin geometry allows, or deep inside a wall");
-  if (bad_wall != std::numeric_limits<long>::max())
+  if (bad_wall != none)
     fail(bad_wall, "overlaps a wall by more than the allowed fraction of its radius",
          "an impact faster than the time step resolves, or a particle pushed into the floor; "
          "lower the time step");
-  if (bad_pair != std::numeric_limits<long>::max()) {
-    const auto c = static_cast<std::int32_t>(bad_pair);
+  if (bad_pair != none) {
+    const auto c = static_cast<std::int32_t>(bad_pair.load());
     const auto row = std::upper_bound(pairs_.offset.begin(), pairs_.offset.end(), c) -
                      pairs_.offset.begin() - 1;
     fail(static_cast<std::size_t>(row),
@@ -218,11 +242,9 @@ void DemSystem::step() {
   const double X = trough_x(t), Z = trough_z(t);
   const bool per = settings_.periodic;
   const double hl = walls_.half_length_m(), hw = walls_.half_width_m(), ceiling = ceiling_m_;
-  int moved = 0;
-  long leaving = 0;
-  long bad = std::numeric_limits<long>::max();
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : moved) reduction(+ : leaving) reduction(min : bad)
-  for (long i = 0; i < n; ++i) {
+  std::atomic<int> moved{0}, leaving{0};
+  std::atomic<long> bad{none};
+  parallel_for(n, threads_, [&](long i) {
     const double im = p.inv_mass[i], ii = p.inv_inertia[i];
     p.vx[i] += half * (p.fx[i] * im + g.x);
     p.vy[i] += half * (p.fy[i] * im + g.y);
@@ -234,21 +256,21 @@ void DemSystem::step() {
     p.y[i] += dt * p.vy[i];
     p.z[i] += dt * p.vz[i];
     const double ddx = p.x[i] - p.ref_x[i], ddy = p.y[i] - p.ref_y[i], ddz = p.z[i] - p.ref_z[i];
-    if (ddx * ddx + ddy * ddy + ddz * ddz > limit2) moved = 1;
+    if (ddx * ddx + ddy * ddy + ddz * ddz > limit2) moved.store(1, std::memory_order_relaxed);
     const double xl = p.x[i] - X, zl = p.z[i] - Z, r2 = 2.0 * p.radius[i];
     if (walls_.discharged(xl)) {
       leaving_[i] = 1;
-      ++leaving;
-      continue;
+      leaving.store(1, std::memory_order_relaxed);
+      return;
     }
     // NaN fails every comparison, so "not inside" catches it too.
     const bool inside_z = zl >= -r2 && zl <= ceiling;
     const bool inside_xy = per || (std::abs(xl) <= hl + r2 && std::abs(p.y[i]) <= hw + r2);
     const bool finite = std::isfinite(p.vx[i] + p.vy[i] + p.vz[i] + p.wx[i] + p.wy[i] + p.wz[i]);
-    if (!(inside_z && inside_xy && finite)) bad = std::min(bad, i);
-  }
-  if (bad != std::numeric_limits<long>::max()) {
-    const auto i = static_cast<std::size_t>(bad);
+    if (!(inside_z && inside_xy && finite)) flag_min(bad, i);
+  });
+  if (bad != none) {
+    const auto i = static_cast<std::size_t>(bad.load());
     if (!std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] + p.wx[i] + p.wy[i] + p.wz[i]))
       fail(i, "has a non-finite position or velocity", "an unstable time step (lower it)");
     fail(i, "left the trough", "it passed through a wall: an impact faster than the time "
@@ -275,8 +297,7 @@ void DemSystem::step() {
   // Gather each particle's contacts in canonical order, then the second half kick.
   double t2 = omp_get_wtime();
   const long m = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (long k = 0; k < m; ++k) {
+  parallel_for(m, threads_, [&](long k) {
     V3 f{}, tq{};
     for (std::int32_t c = pairs_.offset[k]; c < pairs_.offset[k + 1]; ++c) {
       f += pair_force_[c];
@@ -302,7 +323,7 @@ void DemSystem::step() {
     p.wx[k] += half * tq.x * ii;
     p.wy[k] += half * tq.y * ii;
     p.wz[k] += half * tq.z * ii;
-  }
+  });
   times_.integration += omp_get_wtime() - t2;
 }
 

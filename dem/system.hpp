@@ -75,7 +75,7 @@ class DemSystem {
   void reset_phase_times() { times_ = {}; }
 
   // Per-pair results of the last force evaluation (for outputs): force on the row particle
-  // and its signed normal part.
+  // and its signed normal part (zero after a checkpoint is loaded, until the next step).
   const std::vector<V3>& pair_force() const { return pair_force_; }
   const std::vector<double>& pair_normal() const { return pair_normal_; }
 

@@ -1,6 +1,7 @@
 // ASCII VTK legacy POLYDATA writers, each file written atomically.
 #include "dem/vtk_writer.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <vector>
 
@@ -42,18 +43,29 @@ void write_particles_vtk(const std::filesystem::path& path, const DemSystem& sys
 void write_contacts_vtk(const std::filesystem::path& path, const DemSystem& sys) {
   const Particles& p = sys.particles();
   const PairList& pl = sys.pairs();
-  const auto& fn = sys.pair_normal();
+  const PeriodicBox& box = sys.box();
+  const double e_star = sys.scenario().material.effective_youngs_pp();
+  // Contacts from the geometry with their elastic (Hertz) normal force, so a snapshot of a
+  // state just loaded from a checkpoint shows its force chains too.
   std::vector<std::pair<std::int32_t, std::int32_t>> lines;
   std::vector<double> force;
   for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::int32_t c = pl.offset[i]; c < pl.offset[i + 1]; ++c)
-      if (fn[c] != 0.0) {
-        lines.emplace_back(static_cast<std::int32_t>(i), pl.partner[c]);
-        force.push_back(fn[c]);
-      }
+    for (std::int32_t c = pl.offset[i]; c < pl.offset[i + 1]; ++c) {
+      const std::int32_t j = pl.partner[c];
+      double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+      const double dz = p.z[i] - p.z[j];
+      if (box.periodic_x) dx -= box.length_x * std::round(dx / box.length_x);
+      if (box.periodic_y) dy -= box.length_y * std::round(dy / box.length_y);
+      const double rs = p.radius[i] + p.radius[j];
+      const double delta = rs - std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (delta <= 0.0) continue;
+      const double r_eff = p.radius[i] * p.radius[j] / rs;
+      lines.emplace_back(static_cast<std::int32_t>(i), j);
+      force.push_back(4.0 / 3.0 * e_star * std::sqrt(r_eff * delta) * delta);
+    }
   AtomicFile f(path);
   auto& out = f.stream();
-  header(out, "vibcon DEM contact network (lines between centres, normal force in N)");
+  header(out, "vibcon DEM contact network (lines between centres, elastic normal force in N)");
   // Two points per line, so a contact across the periodic boundary stays short.
   const double lx = sys.box().length_x, ly = sys.box().length_y;
   out << "POINTS " << 2 * lines.size() << " double\n";

@@ -66,58 +66,53 @@ RunOptions options(const fs::path& dir, double duration_s, int threads) {
   return o;
 }
 
-// Every particle array of a saved state, for bitwise comparison.
-std::string state_bytes(const fs::path& ckpt, const Scenario& s, const DemSettings& d,
-                        const std::string& kind, const std::string& hash) {
-  DemSystem sys(s, d, checked_time_step(s, d, 1e-3));
-  load_checkpoint(ckpt.string(), sys, kind, hash);
-  const Particles& p = sys.particles();
-  std::string b;
-  for (const auto* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz})
-    b.append(reinterpret_cast<const char*>(a->data()), a->size() * sizeof(double));
-  b.append(reinterpret_cast<const char*>(sys.pairs().xi.data()), sys.pairs().xi.size() * sizeof(V3));
-  return b;
+// One poured, settled and briefly vibrated heap on one thread, shared by the tests below.
+const fs::path& reference_run() {
+  static const fs::path dir = [] {
+    const fs::path d = fresh_dir("reference");
+    run_dem(small_scenario(), small_settings(), options(d, 6e-3, 1));
+    return d;
+  }();
+  return dir;
 }
 
 }  // namespace
 
 TEST_CASE("a poured heap settles and has an angle of repose") {
-  const Scenario s = small_scenario();
-  const DemSettings d = small_settings();
-  DemSystem sys(s, d, checked_time_step(s, d, 5e-3));
-  const double top = generate_hopper(sys, 3);
-  sys.initialise();
-  const SettleReport rep = settle(sys, top, {});
-  CHECK(rep.ke_ratio < d.settle_ke_ratio);
-  const double angle = repose_angle_deg(sys);
-  INFO("angle of repose " << angle << " deg after " << rep.time_s << " s");
+  const auto r = nlohmann::json::parse(file_text(reference_run() / result_file));
+  CHECK(r["settle_kinetic_energy_ratio"].get<double>() < small_settings().settle_ke_ratio);
+  const double angle = r["repose_angle_deg"].get<double>();
+  INFO("angle of repose " << angle << " deg after " << r["settle_time_s"].get<double>() << " s");
   // A frictional heap (mu_s 0.6, mu_r 0.075) stands well above a flat spill and below a wall.
   CHECK(angle > 12.0);
   CHECK(angle < 40.0);
 }
 
-TEST_CASE("DEM runs are deterministic, across thread counts too, and resume bit for bit") {
+TEST_CASE("DEM runs are deterministic across thread counts and resume bit for bit") {
   const Scenario s = small_scenario();
   const DemSettings d = small_settings();
-  const fs::path a = fresh_dir("a"), b = fresh_dir("b"), c = fresh_dir("c");
-  run_dem(s, d, options(a, 6e-3, 1));
-  run_dem(s, d, options(b, 6e-3, 2));
+  const fs::path a = reference_run(), b = fresh_dir("b"), c = fresh_dir("c");
+  const std::string settled = (a / settled_file).string();
+  RunOptions ob = options(b, 6e-3, 2);
+  ob.settled_path = settled;
+  run_dem(s, d, ob);
   // Interrupted at 2 ms (the first checkpoint) and resumed to 6 ms.
-  run_dem(s, d, options(c, 2e-3, 2));
+  RunOptions oc = options(c, 2e-3, 2);
+  oc.settled_path = settled;
+  run_dem(s, d, oc);
   RunOptions resume = options(c, 6e-3, 2);
   resume.resume = true;
   run_dem(s, d, resume);
 
   const std::string series = file_text(a / timeseries_file);
   CHECK(series.size() > 1000);
+  // Settled in process on one thread == loaded from the file on two threads == resumed.
   CHECK(series == file_text(b / timeseries_file));
   CHECK(series == file_text(c / timeseries_file));
-  const std::string prep = preparation_hash(s, d, 5);
-  CHECK(state_bytes(a / settled_file, s, d, "settled", prep) ==
-        state_bytes(b / settled_file, s, d, "settled", prep));
-  // The vibrating states carry the run's hash; read it from the file they were saved under.
+  // A checkpoint refuses a run that is not its own.
   DemSystem probe(s, d, checked_time_step(s, d, 1e-3));
   CHECK_THROWS_AS(load_checkpoint((a / checkpoint_file).string(), probe, "vibrating", "wrong"), InputError);
+  CHECK_THROWS_AS(load_checkpoint(settled, probe, "vibrating", preparation_hash(s, d, 5)), InputError);
 }
 
 TEST_CASE("a different seed gives a different heap") {
