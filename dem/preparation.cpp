@@ -99,8 +99,15 @@ double generate_hopper(DemSystem& sys, std::uint64_t seed) {
     for (Site st : layer) top.push_back({st.x, st.y, z0 + static_cast<double>(full) * a});
     for (Site st : choose(top, rest, seed)) sites.push_back(st);
   }
-  place(sys, sites, seed);
   const double top = z0 + static_cast<double>(full + (rest ? 1 : 0)) * a;
+  const double cover = s.trough.cover_height_m;
+  if (cover > 0.0 && top + 0.5 * d_max > cover) {
+    std::ostringstream msg;
+    msg << "trough.cover_height_mm = " << units::m_to_mm(cover) << ": below the filled hopper's top ("
+        << units::m_to_mm(top + 0.5 * d_max) << " mm); widen the hopper (--hopper-radius-mm) or raise the cover";
+    throw InputError(msg.str());
+  }
+  place(sys, sites, seed);
   sys.set_ceiling(top + 0.5 * d_max + std::max(5e-3, s.trough.cover_height_m));
   return top;
 }

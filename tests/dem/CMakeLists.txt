@@ -3,4 +3,5 @@ vibcon_add_test_suite(dem_tests
   conservation_test.cpp
   incline_test.cpp
   run_test.cpp
+  walls_test.cpp
   LIBS vibcon_dem)

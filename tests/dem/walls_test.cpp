@@ -1,0 +1,146 @@
+// The trough walls: the finned floor agrees with core's exact nearest point, a sphere in a
+// valley touches both faces, the moving floor carries a sphere as a fixed one holds it, the
+// open end discharges and counts, the periodic cell wraps, and a blow-up names its particle.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "dem/rng.hpp"
+#include "dem/time_step.hpp"
+#include "dem_test_support.hpp"
+
+using namespace vibcon;
+using namespace vibcon::dem;
+using namespace vibcon::dem::testing;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+constexpr double r = 0.05e-3;
+}
+
+TEST_CASE("the finned floor's deepest contact is core's exact nearest point") {
+  const Scenario s = paper_scenario();
+  const TroughWalls walls(s, true);
+  const FinProfile& fins = s.trough.fins;
+  int checked = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double x = -1e-3 + 3e-3 * uniform01(11, RngStream::Jitter, k, 0);
+    const double z = fins.floor_height_m(x) + (1.5 * uniform01(11, RngStream::Jitter, k, 1) - 0.3) * r;
+    const FloorPoint fp = fins.nearest_point({x, z});
+    if (fp.distance <= 0.05 * r || fp.distance >= r) continue;
+    WallContact wc[max_wall_contacts];
+    const int n = walls.contacts({x, 0.0, z}, r, wc, max_wall_contacts);
+    REQUIRE(n >= 1);
+    int deepest = 0;
+    for (int a = 1; a < n; ++a)
+      if (wc[a].overlap > wc[deepest].overlap) deepest = a;
+    INFO("x = " << x << ", z = " << z);
+    CHECK_THAT(wc[deepest].overlap, WithinAbs(r - fp.distance, 1e-15));
+    CHECK_THAT(wc[deepest].normal.x, WithinAbs(fp.normal.x(), 1e-9));
+    CHECK_THAT(wc[deepest].normal.z, WithinAbs(fp.normal.y(), 1e-9));
+    ++checked;
+  }
+  CHECK(checked > 500);
+}
+
+TEST_CASE("a sphere in a valley touches both faces; one over a tip gets a radial normal") {
+  const Scenario s = paper_scenario();
+  const TroughWalls walls(s, true);
+  // The valley of period 0 is at x = 0.2 mm; the faces meet at 90 degrees (tan a tan b = 1),
+  // so a sphere of radius r sits at distance r from both: centre r * sqrt(2) above the corner
+  // along the bisector.
+  const V3 n_steep{2.0 / std::sqrt(5.0), 0.0, 1.0 / std::sqrt(5.0)};
+  const V3 n_gentle{-1.0 / std::sqrt(5.0), 0.0, 2.0 / std::sqrt(5.0)};
+  const V3 centre = V3{0.2e-3, 0.0, 0.0} + (0.99 * r) * (n_steep + n_gentle);
+  WallContact wc[max_wall_contacts];
+  CHECK(walls.contacts(centre, r, wc, max_wall_contacts) == 2);
+  // Straight above the tip at x = 1 mm: one edge contact, normal +z.
+  const int n = walls.contacts({1e-3, 0.0, 0.4e-3 + 0.9 * r}, r, wc, max_wall_contacts);
+  REQUIRE(n == 1);
+  CHECK_THAT(wc[0].normal.z, WithinAbs(1.0, 1e-12));
+  CHECK_THAT(wc[0].overlap, WithinAbs(0.1 * r, 1e-15));
+}
+
+TEST_CASE("the moving floor drives a rolling sphere at 2/7 of its acceleration") {
+  // Rolling without slip on a floor accelerating at a: friction m a_c and torque balance give
+  // a_c = 2/7 a. So between two instants v_c changes by 2/7 of the floor's velocity change;
+  // a sphere that did not feel the wall's motion would not change at all.
+  Scenario s = test_scenario(9.8, 0.0);
+  s.material.rolling_pw = 0.0;
+  s.drive = Drive(0.05e-3, 30.0);  // peak 1.8 m/s2, far below the slip limit 7/2 mu g
+  auto sys = make_system(s, 0.25 * rayleigh_time_step(s));
+  add_particle(*sys, {0, 0, r}, {0, 0, 0});
+  sys->initialise();
+  for (int k = 0; k < 20000; ++k) sys->step();  // let the normal contact settle
+  sys->set_drive_active(true);
+  sys->restart_clock();
+  // Skip the first half period: the drive starts with a velocity jump, which slips.
+  const double t1 = 0.5 / 30.0, t2 = 1.0 / 30.0;  // floor velocity -A w, then +A w
+  while (sys->time() < t1) sys->step();
+  const double v1 = sys->particles().vx[0], w1 = sys->trough_vx(sys->time());
+  while (sys->time() < t2) sys->step();
+  const double v2 = sys->particles().vx[0], w2 = sys->trough_vx(sys->time());
+  CHECK(std::abs(w2 - w1) > 0.01);
+  CHECK_THAT(v2 - v1, WithinRel(2.0 / 7.0 * (w2 - w1), 0.03));
+}
+
+TEST_CASE("the open discharge end removes and counts particles") {
+  Scenario s = test_scenario(9.8, 0.0);
+  s.trough.discharge_open = true;
+  auto sys = make_system(s, 0.25 * rayleigh_time_step(s));
+  add_particle(*sys, {9.9e-3, 0, 2 * r}, {0.5, 0, 0});
+  add_particle(*sys, {0, 0, 2 * r}, {0, 0, 0});
+  sys->initialise();
+  for (int k = 0; k < 3000; ++k) sys->step();
+  CHECK(sys->discharged_count() == 1);
+  REQUIRE(sys->particles().size() == 1);
+  CHECK(sys->particles().id[0] == 1);
+  CHECK_THAT(sys->discharged_mass(), WithinRel(2648.0 * 4.0 / 3.0 * M_PI * r * r * r, 1e-12));
+  // The closed end holds a particle instead.
+  Scenario closed = test_scenario(9.8, 0.0);
+  auto held = make_system(closed, 0.25 * rayleigh_time_step(closed));
+  add_particle(*held, {9.9e-3, 0, 2 * r}, {0.5, 0, 0});
+  held->initialise();
+  for (int k = 0; k < 3000; ++k) held->step();
+  CHECK(held->discharged_count() == 0);
+  CHECK(held->particles().vx[0] < 0.0);  // bounced back off the end wall
+}
+
+TEST_CASE("the periodic cell wraps particles and lets them collide across the boundary") {
+  Scenario s = test_scenario();
+  s.bed.depth_m = 0.5e-3;
+  DemSettings d;
+  d.periodic = true;
+  d.periodic_pitches = 1;  // smooth floor: 1 mm
+  d.periodic_width_m = 0.5e-3;
+  auto sys = make_system(s, 0.25 * rayleigh_time_step(s), d);
+  const double lo = sys->box().lo_x, len = sys->box().length_x;
+  // Approaching each other across the x boundary at 0.1 m/s each.
+  add_particle(*sys, {lo + 1.05 * r, 0, 0.2e-3}, {-0.1, 0, 0});
+  add_particle(*sys, {lo + len - 1.05 * r, 0, 0.2e-3}, {0.1, 0, 0});
+  sys->initialise();
+  for (int k = 0; k < 6000; ++k) sys->step();
+  const Particles& p = sys->particles();
+  const std::size_t a = index_of(*sys, 0), b = index_of(*sys, 1);
+  CHECK_THAT(p.vx[a], WithinRel(0.06, 0.02));  // bounced with e = 0.6
+  CHECK_THAT(p.vx[b], WithinRel(-0.06, 0.02));
+}
+
+TEST_CASE("a blow-up stops the run with the particle, the time and the likely cause") {
+  Scenario s = test_scenario();
+  // A step ten times the Hertz contact time: two spheres meet with a huge overlap.
+  auto sys = make_system(s, 5e-6);
+  add_particle(*sys, {-1.2 * r, 0, 1e-3}, {2.0, 0, 0});
+  add_particle(*sys, {1.2 * r, 0, 1e-3}, {-2.0, 0, 0});
+  sys->initialise();
+  try {
+    for (int k = 0; k < 10; ++k) sys->step();
+    FAIL("no blow-up detected");
+  } catch (const BlowUp& e) {
+    const std::string m = e.what();
+    CHECK(m.find("particle") != std::string::npos);
+    CHECK(m.find("t = ") != std::string::npos);
+    CHECK(m.find("time step") != std::string::npos);
+  }
+}
