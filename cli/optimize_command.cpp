@@ -23,6 +23,8 @@
 #include "core/scenario_io.hpp"
 #include "core/text_file.hpp"
 #include "core/toml_reader.hpp"
+#include "dem/run.hpp"
+#include "dem/settings.hpp"
 #include "optimize/design.hpp"
 
 namespace vibcon::cli {
@@ -48,6 +50,9 @@ struct OptimizeOptionsCli {
   std::string plot_prefix;
   bool no_plot = false;
   bool json = false;
+  bool verify_dem = false;
+  double verify_duration_s = 0.5;
+  int verify_threads = 1;
 };
 
 
@@ -197,6 +202,19 @@ std::string convergence_script(const std::string& csv, size_t n_free, int starts
   return s + "\n";
 }
 
+// The embedded DEM at one design: a heap settled on that design's fins, then vibrated.
+nlohmann::json run_dem_check(const Scenario& s, const std::string& dir, const OptimizeOptionsCli& o,
+                             std::uint64_t seed) {
+  dem::RunOptions ro;
+  ro.duration_s = o.verify_duration_s;
+  ro.output_dir = dir;
+  ro.threads = o.verify_threads;
+  ro.seed = seed;
+  ro.checkpoint_interval_s = 0.0;
+  ro.quiet = o.json;
+  return dem::run_dem(s, dem::DemSettings{}, ro);
+}
+
 nlohmann::json point_json(const DesignPoint& d) {
   return {{"values", d.values}, {"objective", d.objective}, {"prediction", prediction_to_json(d.prediction)}};
 }
@@ -220,6 +238,28 @@ void run(const OptimizeOptionsCli& o) {
     throw_bad_field("evaluations", ss.global_evaluations, "must be in [10, 1e6]");
   validate_design(p);
   if (!o.no_plot) require_gnuplot();
+  const std::string stem = std::filesystem::path(o.history_csv).replace_extension("").string();
+  const std::string dem_optimum_dir = stem + "-dem-optimum", dem_baseline_dir = stem + "-dem-baseline";
+  if (o.verify_dem) {
+    dem::RunOptions probe;
+    probe.duration_s = o.verify_duration_s;
+    probe.output_dir = dem_optimum_dir;
+    probe.threads = o.verify_threads;
+    dem::validate(probe);
+    // Enough periods after the DEM's start-up transient at the slowest frequency allowed.
+    double f_min = p.constraints.min_frequency_hz;
+    for (const auto& v : p.variables)
+      if (v.name == "frequency_hz") f_min = std::max(f_min, v.fixed ? *v.fixed : v.lower);
+    const int periods_needed = dem::DemSettings{}.transient_periods + 2;
+    if (o.verify_duration_s * f_min < periods_needed)
+      throw InputError("--verify-duration-s = " + std::to_string(o.verify_duration_s) +
+                       ": must cover at least " + std::to_string(periods_needed) +
+                       " periods at " + std::to_string(f_min) + " Hz (" +
+                       std::to_string(periods_needed / f_min) + " s)");
+    for (const auto& dir : {dem_optimum_dir, dem_baseline_dir})
+      if (std::filesystem::exists(dir))
+        throw InputError("--verify-dem: " + dir + " exists already; remove it or choose another --history");
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   const DesignResult r = optimize_design(p, ss);
@@ -234,6 +274,13 @@ void run(const OptimizeOptionsCli& o) {
     plot_note = files.png + ", " + files.svg;
   }
   const double improvement = r.baseline.objective > 0.0 ? r.optimum.objective / r.baseline.objective : 0.0;
+  nlohmann::json dem_optimum, dem_baseline;
+  if (o.verify_dem) {
+    std::filesystem::create_directories(dem_optimum_dir);
+    std::filesystem::create_directories(dem_baseline_dir);
+    dem_optimum = run_dem_check(r.optimum.scenario, dem_optimum_dir, o, ss.seed);
+    dem_baseline = run_dem_check(r.baseline.scenario, dem_baseline_dir, o, ss.seed);
+  }
   if (o.json) {
     nlohmann::json j = {{"model", p.model->name()},
                         {"objective", objective_name(p.objective)},
@@ -248,6 +295,8 @@ void run(const OptimizeOptionsCli& o) {
                         {"noise_check", r.noise_check},
                         {"evaluations", r.search.history.size()},
                         {"wall_time_s", wall_s},
+                        {"dem_optimum", dem_optimum},
+                        {"dem_baseline", dem_baseline},
                         {"scenario", scenario_to_json(r.optimum.scenario)},
                         {"provenance", provenance(p.base, ss.seed)}};
     std::cout << j.dump(2) << "\n";
@@ -273,8 +322,20 @@ void run(const OptimizeOptionsCli& o) {
   std::printf("\n  noise       |objective change| with model tolerances halved: %.3g\n", r.noise_check);
   std::printf("  search      %zu evaluations in %.2f s on %d threads\n", r.search.history.size(),
               wall_s, ss.threads);
-  std::printf("  wrote       %s%s%s\n", o.history_csv.c_str(), plot_note.empty() ? "" : ", ",
-              plot_note.c_str());
+  if (o.verify_dem) {
+    auto line = [&](const char* what, const DesignPoint& d, const nlohmann::json& j) {
+      std::printf("  DEM %-8s v_c = %+.3f +- %.3f mm/s over %d periods (state %d); model v_c = %+.3f mm/s\n",
+                  what, j.at("conveying_velocity_mm_s").get<double>(),
+                  j.at("conveying_velocity_stddev_mm_s").get<double>(),
+                  j.at("measured_periods").get<int>(), j.at("flow_state").get<int>(),
+                  d.prediction.conveying_velocity_m_s * 1e3);
+    };
+    line("optimum", r.optimum, dem_optimum);
+    line("baseline", r.baseline, dem_baseline);
+  }
+  std::printf("  wrote       %s%s%s%s\n", o.history_csv.c_str(), plot_note.empty() ? "" : ", ",
+              plot_note.c_str(),
+              o.verify_dem ? (", " + dem_optimum_dir + "/, " + dem_baseline_dir + "/").c_str() : "");
 }
 
 }  // namespace
@@ -311,6 +372,12 @@ void register_optimize_command(CLI::App& app) {
   cmd->add_option("--plot", o->plot_prefix, "Convergence plot prefix (default: the history name)");
   cmd->add_flag("--no-plot", o->no_plot, "Do not plot");
   cmd->add_flag("--json", o->json, "Print the result as JSON");
+  cmd->add_flag("--verify-dem", o->verify_dem,
+                "Run the embedded DEM at the optimum and at the starting design and print both");
+  cmd->add_option("--verify-duration-s", o->verify_duration_s,
+                  "Vibrated time of each DEM check [s] (default 0.5; at least 4 periods at the lowest frequency allowed)")->capture_default_str();
+  cmd->add_option("--verify-threads", o->verify_threads, "Threads of each DEM check (default 1)")
+      ->check(CLI::Range(1, 256));
   cmd->callback([o] { run(*o); });
 }
 

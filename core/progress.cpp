@@ -28,11 +28,17 @@ Progress::~Progress() { finish(); }
 void Progress::update(double done, const std::string& detail) {
   if (!enabled_ || finished_) return;
   const auto now = std::chrono::steady_clock::now();
+  if (!started_) {
+    started_ = true;
+    first_done_ = done;
+    start_ = now;
+  }
   if (now - last_draw_ < std::chrono::milliseconds(100) && done < total_) return;
   last_draw_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double frac = total_ > 0.0 ? std::min(done / total_, 1.0) : 1.0;
-  const double eta = frac > 0.0 ? elapsed * (1.0 - frac) / frac : -1.0;
+  const double made = done - first_done_;
+  const double eta = made > 0.0 ? elapsed * (total_ - done) / made : -1.0;
   constexpr int width = 30;
   const int filled = static_cast<int>(frac * width);
   std::string bar(filled, '#');

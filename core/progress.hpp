@@ -11,7 +11,9 @@ class Progress {
   // total: units of work (points, steps, runs); label: what is counted.
   Progress(double total, std::string label, bool quiet);
   ~Progress();
-  // Redraws at most ten times a second; `detail` is appended (e.g. "12.3 M steps/s").
+  // Redraws at most ten times a second; `detail` is appended (e.g. "12.3 M steps/s"). The
+  // ETA comes from the progress made since the first update, so a resumed run that starts
+  // part way does not read as fast.
   void update(double done, const std::string& detail = "");
   void finish();
   bool enabled() const { return enabled_; }
@@ -21,6 +23,8 @@ class Progress {
   std::string label_;
   bool enabled_;
   bool finished_ = false;
+  bool started_ = false;
+  double first_done_ = 0.0;
   std::chrono::steady_clock::time_point start_, last_draw_;
 };
 

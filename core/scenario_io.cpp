@@ -7,6 +7,7 @@
 
 #include "core/input_error.hpp"
 #include "core/text_file.hpp"
+#include "core/text_hash.hpp"
 #include "core/toml_reader.hpp"
 #include "core/units.hpp"
 
@@ -253,15 +254,7 @@ std::string scenario_to_toml(const Scenario& s) {
 std::string scenario_hash(const Scenario& s) {
   nlohmann::json j = scenario_to_json(s);
   j.erase("name");
-  const std::string text = j.dump();  // keys sorted by nlohmann's default map
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  std::ostringstream out;
-  out << std::hex << std::setw(16) << std::setfill('0') << h;
-  return out.str();
+  return text_hash_hex(j.dump());  // keys sorted by nlohmann's default map
 }
 
 }  // namespace vibcon

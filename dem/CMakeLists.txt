@@ -4,7 +4,6 @@ add_library(vibcon_dem
   contact_law.cpp
   preparation.cpp
   probes.cpp
-  progress.cpp
   run.cpp
   pair_list.cpp
   particles.cpp

@@ -5,21 +5,23 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
 
 #include "core/input_error.hpp"
 #include "core/metrics.hpp"
+#include "core/progress.hpp"
 #include "core/provenance.hpp"
 #include "core/scenario_io.hpp"
 #include "core/text_file.hpp"
+#include "core/text_hash.hpp"
 #include "core/units.hpp"
 #include "dem/binary_io.hpp"
 #include "dem/checkpoint.hpp"
 #include "dem/preparation.hpp"
 #include "dem/probes.hpp"
-#include "dem/progress.hpp"
 #include "dem/system.hpp"
 #include "dem/time_step.hpp"
 #include "dem/vtk_writer.hpp"
@@ -39,20 +41,6 @@ void validate(const RunOptions& o) {
     throw InputError("--resume and --settled exclude each other (a resumed run has its own state)");
 }
 
-namespace {
-
-std::string fnv_hash(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  std::ostringstream out;
-  out << std::hex << std::setw(16) << std::setfill('0') << h;
-  return out.str();
-}
-
-}  // namespace
 
 std::string preparation_hash(const Scenario& s, const DemSettings& d, std::uint64_t seed) {
   nlohmann::json j = scenario_to_json(s);
@@ -60,10 +48,33 @@ std::string preparation_hash(const Scenario& s, const DemSettings& d, std::uint6
   j.erase("drive");
   nlohmann::json dj = settings_to_json(d);
   dj.erase("transient_periods");
-  return fnv_hash(j.dump() + dj.dump() + std::to_string(seed));
+  return text_hash_hex(j.dump() + dj.dump() + std::to_string(seed));
 }
 
 namespace {
+
+// The detail of the progress line: simulated time and steps per second since the first call.
+class StepRate {
+ public:
+  std::string operator()(double t_s, std::uint64_t steps) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!started_) {
+      started_ = true;
+      start_ = now;
+      first_steps_ = steps;
+    }
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double rate = wall > 0.0 ? static_cast<double>(steps - first_steps_) / wall : 0.0;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "t = %.4f s  %.0f steps/s", t_s, rate);
+    return buf;
+  }
+
+ private:
+  bool started_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::uint64_t first_steps_ = 0;
+};
 
 std::string vibration_hash(const Scenario& s, const DemSettings& d, const RunOptions& o,
                            const std::string& prep) {
@@ -72,7 +83,7 @@ std::string vibration_hash(const Scenario& s, const DemSettings& d, const RunOpt
   std::ostringstream iv;
   iv << std::setprecision(17) << o.output_interval_s << ' ' << o.vtk_interval_s << ' '
      << o.checkpoint_interval_s;
-  return fnv_hash(prep + j.dump() + settings_to_json(d).dump() + iv.str());
+  return text_hash_hex(prep + j.dump() + settings_to_json(d).dump() + iv.str());
 }
 
 std::uint64_t steps_for(double interval_s, double dt) {
@@ -181,8 +192,9 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
   // --- Preparation: pour and settle, save the settled state.
   if (need_settling) {
     sys.initialise();
-    ProgressBar bar("settling", d.settle_max_time_s, o.quiet);
-    state.settle = settle(sys, hopper_top, [&](double t) { bar.update(t, sys.steps()); });
+    Progress bar(d.settle_max_time_s, "settling", o.quiet);
+    StepRate progress_detail;
+    state.settle = settle(sys, hopper_top, [&](double t) { bar.update(t, progress_detail(t, sys.steps())); });
     bar.finish();
     if (!d.periodic) state.repose_deg = repose_angle_deg(sys);
     ByteWriter w;
@@ -217,7 +229,8 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
     write_contacts_vtk(dir / "vtk" / vtk_name("contacts", 0), sys);
     write_trough_vtk(dir / "vtk" / vtk_name("trough", 0), sys);
   }
-  ProgressBar bar("vibrating", total * dt, o.quiet);
+  Progress bar(total * dt, "vibrating", o.quiet);
+  StepRate progress_detail;
   double last_good_checkpoint = -1.0;
   try {
     while (sys.steps() < total) {
@@ -236,7 +249,7 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
         write_timeseries(dir / timeseries_file, state.rows);
         last_good_checkpoint = sys.time();
       }
-      if ((k & 255) == 0) bar.update(sys.time(), k);
+      if ((k & 255) == 0) bar.update(sys.time(), progress_detail(sys.time(), k));
     }
   } catch (const BlowUp& e) {
     bar.finish();
