@@ -6,7 +6,9 @@
 namespace vibcon::cli {
 
 void register_predict_command(CLI::App& app);
+void register_sweep_command(CLI::App& app);
+void register_optimize_command(CLI::App& app);
+void register_compare_command(CLI::App& app);
 void register_dem_command(CLI::App& app);
-
 
 }  // namespace vibcon::cli

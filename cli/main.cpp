@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
                                         vibcon::vibcon_commit() + ")");
   app.require_subcommand(1);
   vibcon::cli::register_predict_command(app);
+  vibcon::cli::register_sweep_command(app);
+  vibcon::cli::register_optimize_command(app);
+  vibcon::cli::register_compare_command(app);
   vibcon::cli::register_dem_command(app);
 
   try {
