@@ -4,6 +4,7 @@ add_executable(vibcon
   dem_command.cpp
   main.cpp
   model_options.cpp
+  models_command.cpp
   optimize_command.cpp
   predict_command.cpp
   result_output.cpp
