@@ -2,6 +2,7 @@
 add_executable(vibcon
   compare_command.cpp
   dem_command.cpp
+  dem_liggghts.cpp
   main.cpp
   model_options.cpp
   optimize_command.cpp
@@ -11,5 +12,5 @@ add_executable(vibcon
   scenario_options.cpp
   sweep_command.cpp
 )
-target_link_libraries(vibcon PRIVATE vibcon_models vibcon_optimize vibcon_dem CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_link_libraries(vibcon PRIVATE vibcon_models vibcon_optimize vibcon_dem_liggghts CLI11::CLI11 OpenMP::OpenMP_CXX)
 install(TARGETS vibcon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,10 +1,12 @@
 // `vibcon dem`: the embedded DEM of the scenario's trough: settle a heap (or a periodic bed),
-// vibrate it, write the time series, result JSON, VTK snapshots and checkpoints.
+// vibrate it, write the time series, result JSON, VTK snapshots and checkpoints; or, with
+// --engine liggghts, the same scenario as a LIGGGHTS case (cli/dem_liggghts.cpp).
 #include <cstdio>
 #include <memory>
 #include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/dem_liggghts.hpp"
 #include "cli/scenario_options.hpp"
 #include "core/input_error.hpp"
 #include "core/units.hpp"
@@ -17,6 +19,7 @@ namespace {
 
 struct DemOptionsCli {
   ScenarioOptions scenario;
+  EngineOptions engine;
   dem::RunOptions run;
   dem::DemSettings settings;
   std::string rolling_model = "relative_spin";
@@ -44,8 +47,10 @@ void run(DemOptionsCli& o) {
   d.hopper_center_x_m = units::mm_to_m(o.hopper_center_x_mm);
   d.periodic_width_m = units::mm_to_m(o.periodic_width_mm);
 
-  const nlohmann::json r = dem::run_dem(s, d, o.run);
-  if (o.run.quiet) return;
+  validate(o.engine);
+  const nlohmann::json r =
+      o.engine.engine == "liggghts" ? run_liggghts_engine(s, d, o.run, o.engine) : dem::run_dem(s, d, o.run);
+  if (o.run.quiet || r.is_null()) return;
   std::printf("vibcon dem: scenario %s, A = %.4g mm, f = %.4g Hz, %d particles, %.4g s vibrated\n",
               s.name.c_str(), units::m_to_mm(s.drive.amplitude_m()), s.drive.frequency_hz(),
               r["particles_initial"].get<int>(), r["vibrated_time_s"].get<double>());
@@ -70,6 +75,7 @@ void register_dem_command(CLI::App& app) {
   auto o = std::make_shared<DemOptionsCli>();
   CLI::App* cmd = app.add_subcommand("dem", "Run the embedded DEM of the trough: settle a heap, vibrate it, measure v_c");
   add_scenario_options(*cmd, o->scenario);
+  add_engine_options(*cmd, o->engine);
   auto* g = "Run";
   cmd->add_option("-o,--output-dir", o->run.output_dir, "Directory for the results (created)")->required()->group(g);
   cmd->add_option("--duration-s", o->run.duration_s, "Vibration time [s], > 0")->capture_default_str()->group(g);

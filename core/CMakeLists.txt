@@ -14,6 +14,7 @@ add_library(vibcon_core
   scenario_io.cpp
   text_file.cpp
   toml_reader.cpp
+  trough_mesh.cpp
   trough_modes.cpp)
 add_dependencies(vibcon_core vibcon_version_header)
 target_include_directories(vibcon_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)

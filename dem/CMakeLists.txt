@@ -14,3 +14,4 @@ add_library(vibcon_dem
   vtk_writer.cpp
   walls.cpp)
 target_link_libraries(vibcon_dem PUBLIC vibcon_core OpenMP::OpenMP_CXX)
+add_subdirectory(liggghts)

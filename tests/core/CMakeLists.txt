@@ -2,4 +2,5 @@ vibcon_add_test_suite(core_tests
   fin_profile_test.cpp
   metrics_test.cpp
   scenario_io_test.cpp
+  trough_mesh_test.cpp
   LIBS vibcon_core)

@@ -4,3 +4,12 @@ vibcon_add_test_suite(dem_tests
   incline_test.cpp
   run_test.cpp
   LIBS vibcon_dem)
+
+# The LIGGGHTS engine; its tests say "SKIPPED: LIGGGHTS not installed" where it is absent.
+if(TARGET vibcon_dem_liggghts)
+  add_executable(liggghts_tests liggghts_test.cpp)
+  target_link_libraries(liggghts_tests PRIVATE vibcon_catch_main vibcon_dem_liggghts)
+  catch_discover_tests(liggghts_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data"
+               SKIP_REGULAR_EXPRESSION "SKIPPED: LIGGGHTS not installed")
+endif()

@@ -1,0 +1,62 @@
+// A LIGGGHTS case of the scenario: the numbers the deck and the reader share (the plan), and
+// the self-contained case folder (STL surfaces, input deck, scenario, plan) that runs here
+// with mpirun or on a cluster.
+//
+// Layout of a case folder:
+//   in.vibcon                 LIGGGHTS input deck
+//   meshes/{floor,side_walls,end_walls,cover}.stl   trough surfaces from the FinProfile
+//   scenario.toml             the scenario, as vibcon reads it
+//   case.json                 the plan below, the DEM settings and the run options
+//   post/vib_<step>.txt       particle dumps during vibration (written by LIGGGHTS)
+//   log.liggghts              LIGGGHTS log (written by LIGGGHTS)
+#pragma once
+#include <cstdint>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scenario.hpp"
+#include "dem/run.hpp"
+#include "dem/settings.hpp"
+
+namespace vibcon::dem::liggghts {
+
+struct CasePlan {
+  // The step is shortened (never lengthened) so that a drive period holds a whole number of
+  // samples and a sample a whole number of steps: v_c per period then comes from dumps taken
+  // exactly at the period boundaries.
+  double time_step_s = 0.0;
+  std::int64_t steps_per_sample = 0;
+  std::int64_t steps_per_period = 0;
+  std::int64_t vibration_steps = 0;
+  int particles = 0;
+  // Heap insertion: a vertical cylinder above the fin tips.
+  double hopper_radius_m = 0.0, hopper_center_x_m = 0.0, hopper_bottom_m = 0.0, hopper_top_m = 0.0;
+  double wall_top_m = 0.0;  // side and end walls reach up to here (the cover where there is one)
+  // LIGGGHTS' rolling coefficients after the mapping from the scenario's (EDEM) mu_r.
+  double rolling_pp = 0.0, rolling_pw = 0.0;
+  // Settling: runs of settle_chunk_steps until the total kinetic energy is below the limit.
+  std::int64_t settle_chunk_steps = 0;
+  int settle_max_chunks = 0;
+  double settle_kinetic_energy_limit_j = 0.0;
+  double particle_mass_kg = 0.0;  // of the mean diameter, for the settling ratio
+};
+
+// InputError for anything the LIGGGHTS engine cannot represent (periodic cell, own-spin
+// rolling, resume, settled states, VTK snapshots) or a heap the hopper cannot hold.
+CasePlan plan_case(const Scenario& s, const DemSettings& d, const RunOptions& o);
+
+nlohmann::json plan_to_json(const CasePlan& p);
+CasePlan plan_from_json(const nlohmann::json& j);  // std::runtime_error when a key is missing
+
+// Validates, then writes the case folder o.output_dir (created; it must not hold a case).
+CasePlan write_case(const Scenario& s, const DemSettings& d, const RunOptions& o);
+
+inline constexpr const char* deck_file = "in.vibcon";
+inline constexpr const char* case_file = "case.json";
+inline constexpr const char* scenario_file = "scenario.toml";
+inline constexpr const char* log_file = "log.liggghts";
+inline constexpr const char* stdout_file = "liggghts.out";
+inline constexpr const char* dump_folder = "post";
+
+}  // namespace vibcon::dem::liggghts

@@ -1,0 +1,157 @@
+// Writing the LIGGGHTS input deck. Atom type 1 is the sand, type 2 the trough; every value
+// comes from the scenario (material, gravity, drive) or the case plan (step, hopper, dumps).
+#include "dem/liggghts/deck.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace vibcon::dem::liggghts {
+
+namespace {
+
+// LIGGGHTS refuses a Young's modulus above 1e9 Pa in SI units unless told the particles are
+// meant to be hard; the paper's resin trough (2.4e9 Pa) is.
+constexpr double liggghts_soft_limit_pa = 1e9;
+
+bool is_prime(std::uint64_t n) {
+  if (n < 2) return false;
+  for (std::uint64_t k = 2; k * k <= n; ++k)
+    if (n % k == 0) return false;
+  return true;
+}
+
+// LIGGGHTS' random streams want primes above 10000; one per use, derived from the run seed.
+std::uint64_t prime_seed(std::uint64_t seed, int stream) {
+  std::uint64_t n = 10007 + 7919 * ((seed % 100000) * 4 + static_cast<std::uint64_t>(stream));
+  while (!is_prime(n)) ++n;
+  return n;
+}
+
+// A 2x2 per-atom-type-pair table: particle-particle, particle-wall, wall-wall (unused).
+std::string pair_table(double pp, double pw) {
+  std::ostringstream o;
+  o << std::setprecision(17) << "2 " << pp << ' ' << pw << ' ' << pw << ' ' << pw;
+  return o.str();
+}
+
+}  // namespace
+
+const std::vector<std::string>& dump_columns() {
+  static const std::vector<std::string> c = {"id", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz",
+                                             "omegax", "omegay", "omegaz", "radius", "mass", "c_contacts"};
+  return c;
+}
+
+std::string deck_preamble(const Scenario& s, const DemSettings& d, const CasePlan& p,
+                          const std::vector<std::string>& mesh_ids) {
+  const Material& m = s.material;
+  const Drive& dr = s.drive;
+  const double half_l = 0.5 * s.trough.length_m, half_w = 0.5 * s.trough.width_m;
+  const double d_max = s.bed.diameter_max_m;
+  const double margin = 2.0 * d_max;
+  const double reach_x = dr.amplitude_m() + margin;
+  const double reach_z = std::fabs(dr.normal().amplitude_ratio) * dr.amplitude_m() + margin;
+  const double g = s.gravity();
+
+  std::ostringstream o;
+  o << std::setprecision(17);
+  o << "# vibcon case: " << s.name << "\n"
+    << "# The finned trough of the scenario in its own frame (x along the floor, +x uphill, z normal\n"
+    << "# to it), gravity tilted by the incline, the trough moved by the drive. Written by vibcon;\n"
+    << "# the numbers are derived in case.json.\n\n";
+  o << "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
+    << "communicate single vel yes\nunits si\n";
+  if (std::max(m.particle_youngs_pa(), m.wall_youngs_pa()) > liggghts_soft_limit_pa)
+    o << "hard_particles yes\n";
+  o << "\nregion domain block " << -half_l - reach_x << ' ' << half_l + reach_x << ' ' << -half_w - margin << ' '
+    << half_w + margin << ' ' << -reach_z << ' ' << p.wall_top_m + margin << " units box\n"
+    << "create_box 2 domain\n"
+    << "neighbor " << d.skin_fraction * d_max << " bin\nneigh_modify delay 0\n\n";
+
+  o << "# Material (Table 3); Hertz with tangential history, constant-torque rolling friction.\n"
+    << "fix m1 all property/global youngsModulus peratomtype " << m.particle_youngs_pa() << ' ' << m.wall_youngs_pa() << "\n"
+    << "fix m2 all property/global poissonsRatio peratomtype " << m.particle_poisson << ' ' << m.wall_poisson << "\n"
+    << "fix m3 all property/global coefficientRestitution peratomtypepair " << pair_table(m.restitution_pp, m.restitution_pw) << "\n"
+    << "fix m4 all property/global coefficientFriction peratomtypepair " << pair_table(m.friction_pp, m.friction_pw) << "\n"
+    << "fix m5 all property/global coefficientRollingFriction peratomtypepair " << pair_table(p.rolling_pp, p.rolling_pw) << "\n"
+    << "pair_style gran model hertz tangential history rolling_friction cdt\npair_coeff * *\n"
+    << "timestep " << p.time_step_s << "\n"
+    << "fix gravity all gravity " << g << " vector " << (g > 0 ? s.gravity_along() / g : 0.0) << " 0 "
+    << (g > 0 ? s.gravity_normal() / g : -1.0) << "\n\n";
+
+  o << "# Trough surfaces from the fin profile.\n";
+  for (const std::string& id : mesh_ids)
+    o << "fix " << id << " all mesh/surface file meshes/" << id << ".stl type 2\n";
+  o << "fix walls all wall/gran model hertz tangential history rolling_friction cdt mesh n_meshes "
+    << mesh_ids.size() << " meshes";
+  for (const std::string& id : mesh_ids) o << ' ' << id;
+  o << "\n\n";
+
+  return o.str();
+}
+
+std::string deck_text(const Scenario& s, const DemSettings& d, const CasePlan& p,
+                      const std::vector<std::string>& mesh_ids, std::uint64_t seed) {
+  const Material& m = s.material;
+  const Drive& dr = s.drive;
+  const double g = s.gravity();
+  std::ostringstream o;
+  o << std::setprecision(17) << deck_preamble(s, d, p, mesh_ids);
+  o << "# Heap: random insertion into a cylinder above the middle of the trough.\n";
+  const double r_min = 0.5 * s.bed.diameter_min_m, r_max = 0.5 * s.bed.diameter_max_m;
+  const int sizes = r_max > r_min ? 5 : 1;  // a uniform size range as five equally common sizes
+  double weight_sum = 0.0;
+  std::vector<double> weight;
+  for (int k = 0; k < sizes; ++k) {
+    const double r = sizes == 1 ? r_min : r_min + (r_max - r_min) * k / (sizes - 1);
+    o << "fix size" << k << " all particletemplate/sphere " << prime_seed(seed, 10 + k)
+      << " atom_type 1 density constant " << m.particle_density_kg_m3 << " volume_limit 1e-20 radius constant " << r << "\n";
+    weight.push_back(r * r * r);  // mass fractions for equal numbers of each size
+    weight_sum += r * r * r;
+  }
+  o << "fix sizes all particledistribution/discrete " << prime_seed(seed, 1) << ' ' << sizes;
+  for (int k = 0; k < sizes; ++k) o << " size" << k << ' ' << weight[k] / weight_sum;
+  o << "\nregion hopper cylinder z " << p.hopper_center_x_m << " 0 " << p.hopper_radius_m << ' ' << p.hopper_bottom_m
+    << ' ' << p.hopper_top_m << " units box\n"
+    << "fix insert all insert/pack seed " << prime_seed(seed, 2)
+    << " distributiontemplate sizes insert_every once overlapcheck yes all_in yes particles_in_region " << p.particles
+    << " region hopper ntry_mc 100000\n"
+    << "fix integrate all nve/sphere\n"
+    << "compute ke all ke\ncompute rot all erotate/sphere\ncompute contacts all contact/atom\n"
+    << "thermo_style custom step atoms c_ke c_rot\nthermo " << p.settle_chunk_steps << "\n"
+    << "thermo_modify lost ignore norm no\n\n";
+
+  o << "# Settling, drive off: chunks of the hold time until the kinetic energy is below the limit.\n"
+    << "variable kinetic equal c_ke+c_rot\n"
+    << "variable chunk loop " << p.settle_max_chunks << "\n"
+    << "label settle_loop\n"
+    << "run " << p.settle_chunk_steps << "\n"
+    << "if \"${kinetic} < " << p.settle_kinetic_energy_limit_j << "\" then \"jump SELF settled\"\n"
+    << "next chunk\njump SELF settle_loop\nlabel settled\n"
+    << "variable settle_time equal step*dt\n"
+    << "variable settle_ratio equal v_kinetic/(" << p.particles * p.particle_mass_kg * g * 0.5 * (s.bed.diameter_min_m + s.bed.diameter_max_m) << ")\n"
+    << "print \"vibcon_settled time_s ${settle_time} ke_ratio ${settle_ratio}\"\n"
+    << "unfix insert\nreset_timestep 0\n\n";
+
+  o << "# Vibration: X(t) = A sin(2 pi f t)";
+  if (dr.has_normal_motion()) o << ", Z(t) = r A sin(2 pi f t + psi)";
+  o << ", every surface.\n";
+  for (const std::string& id : mesh_ids) {
+    o << "fix drive_x_" << id << " all move/mesh mesh " << id << " wiggle amplitude " << dr.amplitude_m()
+      << " 0 0 period " << dr.period_s() << "\n";
+    if (dr.has_normal_motion())
+      o << "fix drive_z_" << id << " all move/mesh mesh " << id << " viblin axis 0 0 1 order 1 amplitude "
+        << dr.normal().amplitude_ratio * dr.amplitude_m() << " phase " << dr.normal().phase_rad << " period "
+        << dr.period_s() << "\n";
+  }
+  o << "dump vib all custom " << p.steps_per_sample << ' ' << dump_folder << "/vib_*.txt";
+  for (const std::string& c : dump_columns()) o << ' ' << c;
+  o << "\ndump_modify vib sort id format \"%d";
+  for (std::size_t c = 1; c < dump_columns().size(); ++c) o << " %.15g";
+  o << "\"\nthermo " << p.steps_per_sample << "\n"
+    << "run " << p.vibration_steps << "\n";
+  return o.str();
+}
+
+}  // namespace vibcon::dem::liggghts

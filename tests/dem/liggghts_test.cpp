@@ -1,0 +1,166 @@
+// The LIGGGHTS engine end to end: a tiny case runs through mpirun and is read back into a result
+// whose particle count and vibrated time are the deck's; a sphere dropped on the floor rebounds
+// with the restitution of the embedded engine (within 5%). Where LIGGGHTS is not installed each
+// test prints "SKIPPED: LIGGGHTS not installed" and CTest reports it as skipped.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <regex>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "core/scenario.hpp"
+#include "core/text_file.hpp"
+#include "core/trough_mesh.hpp"
+#include "dem/liggghts/case.hpp"
+#include "dem/liggghts/deck.hpp"
+#include "dem/liggghts/reader.hpp"
+#include "dem/liggghts/runner.hpp"
+#include "dem_test_support.hpp"
+
+using namespace vibcon;
+using namespace vibcon::dem;
+namespace lg = vibcon::dem::liggghts;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool liggghts_available() {
+  if (!lg::find_on_path("liggghts").empty() && !lg::find_on_path("mpirun").empty()) return true;
+  WARN("SKIPPED: LIGGGHTS not installed (Debian packages liggghts and openmpi-bin; VIBCON_WITH_LIGGGHTS=1 scripts/setup.sh)");
+  return false;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vibcon_liggghts_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+// 300 spheres of 0.3 mm of a softer sand (G / 10) over the paper's fins in a 12 x 6 mm trough:
+// a step of 3 us, so settling and two drive periods take a few thousand steps.
+Scenario tiny_scenario() {
+  Scenario s = paper_scenario();
+  s.material.particle_shear_modulus_pa = 5e6;
+  s.bed.particle_count = 300;
+  s.bed.particle_diameter_m = s.bed.diameter_min_m = s.bed.diameter_max_m = 0.3e-3;
+  s.trough.length_m = 12e-3;
+  s.trough.width_m = 6e-3;
+  s.drive = drive_at(s, 0.4e-3, 80.0);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a tiny LIGGGHTS case runs and reads back with the deck's particle count and time", "[dem][liggghts]") {
+  if (!liggghts_available()) return;
+  const Scenario s = tiny_scenario();
+  DemSettings d;
+  d.hopper_radius_m = 2.8e-3;
+  d.hopper_max_height_m = 10e-3;
+  d.settle_max_time_s = 0.005;
+  d.transient_periods = 0;
+  RunOptions o;
+  o.output_dir = fresh_dir("tiny").string();
+  o.duration_s = 2.0 * s.drive.period_s();
+  o.output_interval_s = 1.25e-3;
+  const lg::CasePlan p = lg::write_case(s, d, o);
+  CHECK(fs::exists(fs::path(o.output_dir) / "meshes" / "floor.stl"));
+  CHECK(p.steps_per_period % p.steps_per_sample == 0);
+  CHECK(p.time_step_s * p.steps_per_period == Approx(s.drive.period_s()).epsilon(1e-12));
+  // A second write into the same folder is refused, leaving the case as it was.
+  CHECK_THROWS_AS(lg::write_case(s, d, o), InputError);
+
+  lg::run_case(o.output_dir, 2, lg::find_toolchain());
+  const nlohmann::json r = lg::read_case(o.output_dir);
+  CHECK(r["particles_initial"].get<int>() == 300);
+  CHECK(r["particles_final"].get<int>() == 300);
+  CHECK(r["steps"].get<std::int64_t>() == p.vibration_steps);
+  CHECK(r["vibrated_time_s"].get<double>() == Approx(o.duration_s).epsilon(1e-9));
+  CHECK(r["period_conveying_velocity_mm_s"].size() == 2);
+  CHECK(r["mpi_ranks"].get<int>() == 2);
+  CHECK(std::isfinite(r["conveying_velocity_mm_s"].get<double>()));
+  CHECK(r["particle_steps_per_s"].get<double>() > 0.0);
+
+  // The time series has the embedded engine's columns and one row per sample.
+  std::ifstream ts(fs::path(o.output_dir) / timeseries_file);
+  std::string header, line, last;
+  std::getline(ts, header);
+  CHECK(header.rfind("t_s,trough_x_m,trough_v_m_s,v_p_m_s,", 0) == 0);
+  std::size_t rows = 0;
+  while (std::getline(ts, line)) {
+    ++rows;
+    last = line;
+  }
+  CHECK(rows == static_cast<std::size_t>(p.vibration_steps / p.steps_per_sample + 1));
+  CHECK(std::stod(last.substr(0, last.find(','))) == Approx(o.duration_s).epsilon(1e-9));
+  fs::remove_all(o.output_dir);
+}
+
+TEST_CASE("a truncated dump and a missing log are clear failures", "[dem][liggghts]") {
+  const fs::path dir = fresh_dir("broken");
+  fs::create_directories(dir);
+  write_file_atomically(dir / "vib_10.txt", "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+                                            "ITEM: ATOMS id x y z vx vy vz fx fy fz omegax omegay omegaz radius mass c_contacts\n"
+                                            "1 0 0 0 0 0 0 0 0 0 0 0 0 1e-4 1e-9 0\n");
+  try {
+    lg::read_dump(dir / "vib_10.txt");
+    FAIL("a truncated dump was accepted");
+  } catch (const std::runtime_error& e) {
+    CHECK_THAT(e.what(), Catch::Contains("short of the atom count"));
+  }
+  CHECK_THROWS_WITH(lg::read_log(dir / "log.liggghts"), Catch::Contains("has not run"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("sphere-on-floor restitution through LIGGGHTS matches the embedded engine within 5%", "[dem][liggghts]") {
+  // No gravity, a smooth floor, a 0.1 mm sphere arriving at 0.05 m/s.
+  Scenario s = testing::test_scenario(0.0, 0.0);
+  const double r = 0.05e-3, v0 = 0.05, dt = 1e-8;
+  const int steps = 4000;  // the contact lasts about 1 us; 40 us leaves it well apart
+  double e_embedded = 0.0;
+  {
+    auto sys = testing::make_system(s, dt);
+    testing::add_particle(*sys, {0.0, 0.0, r + 0.2e-6}, {0.0, 0.0, -v0}, r);
+    sys->initialise();
+    for (int k = 0; k < steps; ++k) sys->step();
+    e_embedded = sys->particles().vz[0] / v0;
+  }
+  CHECK(e_embedded == Approx(s.material.restitution_pw).epsilon(0.05));
+
+  if (!liggghts_available()) return;
+  const fs::path dir = fresh_dir("restitution");
+  fs::create_directories(dir / "meshes");
+  const TroughMesh mesh = trough_mesh(s.trough, 2e-3);
+  write_stl(dir / "meshes" / "floor.stl", "floor", mesh.floor);
+  lg::CasePlan p;
+  p.time_step_s = dt;
+  p.wall_top_m = 2e-3;
+  p.rolling_pp = 2.0 * s.material.rolling_pp;
+  p.rolling_pw = s.material.rolling_pw;
+  s.bed.diameter_min_m = s.bed.diameter_max_m = 2.0 * r;
+  std::ostringstream deck;
+  deck << std::setprecision(17) << lg::deck_preamble(s, DemSettings{}, p, {"floor"})
+       << "create_atoms 1 single 0 0 " << r + 0.2e-6 << " units box\n"
+       << "set atom 1 diameter " << 2.0 * r << " density " << s.material.particle_density_kg_m3 << " vz " << -v0 << "\n"
+       << "fix integrate all nve/sphere\nrun " << steps << "\n"
+       << "variable vz equal vz[1]\nprint \"vibcon_vz ${vz}\"\n";
+  write_file_atomically(dir / lg::deck_file, deck.str());
+  lg::run_case(dir, 1, lg::find_toolchain());
+  std::ifstream log(dir / lg::log_file);
+  std::string line;
+  double vz = 0.0;
+  bool found = false;
+  while (std::getline(log, line))
+    if (line.rfind("vibcon_vz ", 0) == 0) {
+      vz = std::stod(line.substr(10));
+      found = true;
+    }
+  REQUIRE(found);
+  const double e_liggghts = vz / v0;
+  INFO("e embedded " << e_embedded << ", e LIGGGHTS " << e_liggghts);
+  CHECK(e_liggghts == Approx(e_embedded).epsilon(0.05));
+  fs::remove_all(dir);
+}
