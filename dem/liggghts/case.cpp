@@ -83,8 +83,10 @@ CasePlan plan_case(const Scenario& s, const DemSettings& d, const RunOptions& o)
   p.rolling_pp = 2.0 * s.material.rolling_pp;
   p.rolling_pw = s.material.rolling_pw;
 
-  p.settle_chunk_steps = std::max<std::int64_t>(1, std::llround(d.settle_hold_time_s / p.time_step_s));
-  p.settle_max_chunks = std::max(1, static_cast<int>(std::ceil(d.settle_max_time_s / d.settle_hold_time_s)));
+  // A chunk never outlasts the settling limit, so a short limit (a benchmark) stays short.
+  const double chunk_s = std::min(d.settle_hold_time_s, d.settle_max_time_s);
+  p.settle_chunk_steps = std::max<std::int64_t>(1, std::llround(chunk_s / p.time_step_s));
+  p.settle_max_chunks = std::max(1, static_cast<int>(std::ceil(d.settle_max_time_s / chunk_s - 1e-9)));
   p.particle_mass_kg = s.material.particle_density_kg_m3 * std::numbers::pi / 6.0 * d_mean * d_mean * d_mean;
   p.settle_kinetic_energy_limit_j = d.settle_ke_ratio * p.particle_mass_kg * s.gravity() * d_mean * p.particles;
   return p;

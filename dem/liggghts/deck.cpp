@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <numbers>
 #include <sstream>
 
 namespace vibcon::dem::liggghts {
@@ -141,8 +142,10 @@ std::string deck_text(const Scenario& s, const DemSettings& d, const CasePlan& p
     o << "fix drive_x_" << id << " all move/mesh mesh " << id << " wiggle amplitude " << dr.amplitude_m()
       << " 0 0 period " << dr.period_s() << "\n";
     if (dr.has_normal_motion())
+      // viblin moves with velocity -C omega sin(omega t + phi) from where the mesh stands: phi =
+      // psi - pi/2 gives Z'(t) exactly and Z(t) - Z(0) (no jump of the trough at t = 0).
       o << "fix drive_z_" << id << " all move/mesh mesh " << id << " viblin axis 0 0 1 order 1 amplitude "
-        << dr.normal().amplitude_ratio * dr.amplitude_m() << " phase " << dr.normal().phase_rad << " period "
+        << dr.normal().amplitude_ratio * dr.amplitude_m() << " phase " << dr.normal().phase_rad - 0.5 * std::numbers::pi << " period "
         << dr.period_s() << "\n";
   }
   o << "dump vib all custom " << p.steps_per_sample << ' ' << dump_folder << "/vib_*.txt";

@@ -7,3 +7,7 @@ set_tests_properties(cli_bad_input_exits_2_and_writes_nothing cli_predict_and_sw
   PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_test(NAME cli_install_finds_its_data
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR})
+add_test(NAME cli_liggghts_engine_options_and_failures
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_cli.sh $<TARGET_FILE:vibcon>)
+set_tests_properties(cli_liggghts_engine_options_and_failures
+  PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
