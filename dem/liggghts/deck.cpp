@@ -68,7 +68,10 @@ std::string deck_preamble(const Scenario& s, const DemSettings& d, const CasePla
   o << "\nregion domain block " << -half_l - reach_x << ' ' << half_l + reach_x << ' ' << -half_w - margin << ' '
     << half_w + margin << ' ' << -reach_z << ' ' << p.wall_top_m + margin << " units box\n"
     << "create_box 2 domain\n"
-    << "neighbor " << d.skin_fraction * d_max << " bin\nneigh_modify delay 0\n\n";
+    << "neighbor " << d.skin_fraction * d_max << " bin\n"
+    // Bins of two diameters: LIGGGHTS' default (half the cutoff) makes millions of bins over an
+    // 80 mm trough, and a moving mesh then costs about 1 ms a step however few particles.
+    << "neigh_modify delay 0 binsize " << 2.0 * d_max << "\n\n";
 
   o << "# Material (Table 3); Hertz with tangential history, constant-torque rolling friction.\n"
     << "fix m1 all property/global youngsModulus peratomtype " << m.particle_youngs_pa() << ' ' << m.wall_youngs_pa() << "\n"
