@@ -83,6 +83,8 @@ TEST_CASE("a tiny LIGGGHTS case runs and reads back with the deck's particle cou
   CHECK(r["mpi_ranks"].get<int>() == 2);
   CHECK(std::isfinite(r["conveying_velocity_mm_s"].get<double>()));
   CHECK(r["particle_steps_per_s"].get<double>() > 0.0);
+  CHECK(r["settle_time_s"].get<double>() > 0.0);
+  CHECK(r["settle_time_s"].get<double>() <= d.settle_max_time_s + p.time_step_s);
 
   // The time series has the embedded engine's columns and one row per sample.
   std::ifstream ts(fs::path(o.output_dir) / timeseries_file);
