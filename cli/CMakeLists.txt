@@ -1,6 +1,7 @@
 # cli: the one `vibcon` executable; thin, every command calls the libraries.
 add_executable(vibcon
   compare_command.cpp
+  dem_command.cpp
   main.cpp
   model_options.cpp
   optimize_command.cpp
@@ -10,5 +11,5 @@ add_executable(vibcon
   scenario_options.cpp
   sweep_command.cpp
 )
-target_link_libraries(vibcon PRIVATE vibcon_models vibcon_optimize CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_link_libraries(vibcon PRIVATE vibcon_models vibcon_optimize vibcon_dem CLI11::CLI11 OpenMP::OpenMP_CXX)
 install(TARGETS vibcon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
