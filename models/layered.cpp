@@ -41,7 +41,7 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
   // forward resistance tan(beta + phi_w) = 1.58 of the paper's fins; below that the fins give
   // no ratchet.
   return {
-      {"layers", "1", "number of layers (whole number)", 1.0, 20.0, 3.0},
+      {"layers", "1", "number of layers (whole number)", 1.0, 20.0, 3.0, true},
       {"bulk_friction", "1", "Coulomb friction between layers (effective bulk friction)", 0.01, 50.0, 0.65},
       {"shear_modulus_pa", "Pa", "elastic shear stiffness of the force chains (K = G / layer thickness)",
        1.0, 1e9, 200.0},

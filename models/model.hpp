@@ -18,6 +18,7 @@ struct FreeParameter {
   double lower;
   double upper;
   double default_value;
+  bool whole_number = false;  // only whole values are valid: calibration holds it fixed
 };
 
 // Values by parameter name; names left out take their defaults.

@@ -1,0 +1,14 @@
+# calibrate: datasets (DEM campaigns, the paper's facts) -> fitted model parameters; verification.
+add_library(vibcon_calibrate
+  calibration_file.cpp
+  campaign.cpp
+  campaign_design.cpp
+  dataset.cpp
+  fit.cpp
+  objective.cpp
+  parameter_space.cpp
+  point_overrides.cpp
+  uncertainty.cpp
+  verify.cpp)
+target_link_libraries(vibcon_calibrate PUBLIC vibcon_models vibcon_dem Eigen3::Eigen NLopt::nlopt
+  PRIVATE OpenMP::OpenMP_CXX)

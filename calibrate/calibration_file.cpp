@@ -1,0 +1,147 @@
+// Writing and reading calibration files.
+#include "calibrate/calibration_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/data_paths.hpp"
+#include "core/input_error.hpp"
+#include "core/provenance.hpp"
+#include "core/text_file.hpp"
+#include "core/units.hpp"
+
+namespace vibcon::calibrate {
+
+namespace {
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+nlohmann::json states_json(const std::vector<FlowState>& s) {
+  nlohmann::json j = nlohmann::json::array();
+  for (FlowState st : s) j.push_back(state_number(st));
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json calibration_to_json(const FitProblem& problem, const FitResult& result,
+                                   const FitReport& report, const CalibrationContext& c) {
+  nlohmann::json estimates = nlohmann::json::object();
+  for (const auto& e : report.estimates)
+    estimates[e.name] = {{"value", e.value},       {"standard_error", number_or_null(e.standard_error)},
+                         {"unit", e.unit},         {"lower", e.lower},
+                         {"upper", e.upper},       {"at_bound", e.at_bound}};
+  nlohmann::json corr = nlohmann::json::array();
+  for (Eigen::Index a = 0; a < report.correlation.rows(); ++a) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index b = 0; b < report.correlation.cols(); ++b) row.push_back(number_or_null(report.correlation(a, b)));
+    corr.push_back(row);
+  }
+  nlohmann::json free_names = nlohmann::json::array();
+  for (const auto& f : problem.space.free) free_names.push_back(f.name);
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& r : report.rows) {
+    nlohmann::json j = {{"id", r.id}, {"source", source_name(r.source)}, {"model_v_c_mm_s", units::m_to_mm(r.model_m_s)},
+                        {"model_state", state_number(r.model_state)}};
+    if (r.has_velocity) {
+      j["observed_v_c_mm_s"] = units::m_to_mm(r.observed_m_s);
+      j["sigma_mm_s"] = units::m_to_mm(r.sigma_m_s);
+      j["error_mm_s"] = units::m_to_mm(r.model_m_s - r.observed_m_s);
+      j["leave_one_out_error_mm_s"] = number_or_null(units::m_to_mm(r.loo_error_m_s));
+    }
+    if (r.has_state) {
+      j["observed_states"] = states_json(r.allowed);
+      j["state_agrees"] = r.state_ok;
+    }
+    rows.push_back(j);
+  }
+  nlohmann::json starts = nlohmann::json::array();
+  for (const auto& s : result.starts)
+    starts.push_back({{"global_cost", s.global_cost}, {"final_cost", s.final_cost}, {"evaluations", s.evaluations}});
+  const ObjectiveSettings& o = problem.objective;
+  nlohmann::json prov = provenance(c.dataset->base, c.settings.seed);
+  prov["dataset"] = c.dataset->path;
+  prov["dataset_name"] = c.dataset->name;
+  prov["dataset_hash"] = c.dataset->hash;
+  return {
+      {"format", "vibcon-calibration"},
+      {"version", calibration_format_version},
+      {"model", problem.model->name()},
+      {"parameters", result.values},
+      {"free", free_names},
+      {"estimates", estimates},
+      {"correlation", corr},
+      {"unidentifiable", report.unidentifiable},
+      {"goodness",
+       {{"cost", result.cost},
+        {"residual_variance", number_or_null(report.residual_variance)},
+        {"r_squared", number_or_null(report.r_squared)},
+        {"rms_error_mm_s", number_or_null(units::m_to_mm(report.rms_error_m_s))},
+        {"leave_one_out_rms_error_mm_s", number_or_null(units::m_to_mm(report.loo_rms_error_m_s))},
+        {"velocity_residuals", report.velocity_residuals},
+        {"state_residuals", report.state_residuals},
+        {"states_agreeing", report.states_agreeing}}},
+      {"residuals", rows},
+      {"left_out", c.left_out},
+      {"objective",
+       {{"velocity_floor_mm_s", units::m_to_mm(o.velocity_floor_m_s)},
+        {"state_penalty", o.state_penalty},
+        {"state_velocity_scale_mm_s", units::m_to_mm(o.state_velocity_scale_m_s)},
+        {"dem_weight", o.dem_weight},
+        {"experiment_weight", o.experiment_weight}}},
+      {"fit",
+       {{"global_algorithm", c.settings.global_algorithm},
+        {"local_algorithm", c.settings.local_algorithm},
+        {"starts", starts},
+        {"best_start", result.best_start},
+        {"evaluations", result.evaluations},
+        {"failed_evaluations", result.failed_evaluations},
+        {"global_evaluations_per_start", c.settings.global_evaluations},
+        {"local_evaluations_per_start", c.settings.local_evaluations},
+        {"wall_time_s", result.wall_time_s},
+        {"predict_max_periods", problem.predict.max_periods},
+        {"predict_relative_tolerance", problem.predict.relative_tolerance}}},
+      {"provenance", prov},
+  };
+}
+
+Calibration read_calibration(const std::string& path, const Model& model) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_text_file(path));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError("--calibration " + path + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object() || j.value("format", "") != "vibcon-calibration")
+    throw InputError("--calibration " + path + ": not a vibcon calibration file (format)");
+  if (j.value("version", 0) != calibration_format_version)
+    throw InputError("--calibration " + path + ": version must be " + std::to_string(calibration_format_version));
+  const std::string m = j.value("model", "");
+  if (m != model.name())
+    throw InputError("--calibration " + path + ": calibrates model \"" + m + "\", not \"" + model.name() + "\"");
+  if (!j.contains("parameters") || !j.at("parameters").is_object())
+    throw InputError("--calibration " + path + ": parameters missing");
+  ParameterValues given;
+  for (const auto& [name, value] : j.at("parameters").items()) {
+    if (!value.is_number()) throw InputError("--calibration " + path + " parameters." + name + ": must be a number");
+    given[name] = value.get<double>();
+  }
+  try {
+    return {m, path, resolve_parameters(model, given)};
+  } catch (const InputError& e) {
+    throw InputError("--calibration " + path + ": " + e.what());
+  }
+}
+
+std::string shipped_calibration_path(const std::string& model_name) {
+  return (data_directory() / "calibrations" / (model_name + ".json")).string();
+}
+
+std::optional<Calibration> shipped_calibration(const Model& model) {
+  const std::string path = shipped_calibration_path(model.name());
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
+  return read_calibration(path, model);
+}
+
+}  // namespace vibcon::calibrate

@@ -1,0 +1,42 @@
+// Calibration files (JSON, "format": "vibcon-calibration", "version": 1): the fitted values of
+// a model's parameters with their uncertainty, correlations, residual table and fit settings,
+// and provenance (dataset and its hash, tool version and commit, date, seed, command). The
+// shipped one of each model lives at data/calibrations/<model>.json; predict, sweep and
+// optimize start from it.
+#pragma once
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "calibrate/uncertainty.hpp"
+
+namespace vibcon::calibrate {
+
+inline constexpr int calibration_format_version = 1;
+
+struct CalibrationContext {
+  const Dataset* dataset;
+  std::vector<std::string> left_out;  // "id: why" for points the fit could not use
+  FitSettings settings;
+};
+
+nlohmann::json calibration_to_json(const FitProblem& problem, const FitResult& result,
+                                   const FitReport& report, const CalibrationContext& context);
+
+struct Calibration {
+  std::string model;
+  std::string path;
+  ParameterValues parameters;
+};
+
+// Reads a calibration; InputError when it is malformed, of another model, or holds a parameter
+// the model does not declare or a value outside its bounds.
+Calibration read_calibration(const std::string& path, const Model& model);
+
+// data/calibrations/<model>.json
+std::string shipped_calibration_path(const std::string& model_name);
+// The shipped calibration of the model when there is one.
+std::optional<Calibration> shipped_calibration(const Model& model);
+
+}  // namespace vibcon::calibrate

@@ -1,0 +1,139 @@
+// The campaign loop with its run cache.
+#include "calibrate/campaign.hpp"
+
+#include <filesystem>
+
+#include "calibrate/text_hash.hpp"
+#include "core/input_error.hpp"
+#include "core/provenance.hpp"
+#include "core/scenario_io.hpp"
+#include "core/text_file.hpp"
+#include "core/units.hpp"
+#include "dem/settings.hpp"
+
+namespace vibcon::calibrate {
+
+namespace fs = std::filesystem;
+
+DemRunner embedded_dem_runner() {
+  return [](const Scenario& s, const dem::DemSettings& d, const dem::RunOptions& o) { return dem::run_dem(s, d, o); };
+}
+
+const char* run_status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::Cached: return "cached";
+    case RunStatus::Resumed: return "resumed";
+    case RunStatus::Ran: return "ran";
+    case RunStatus::Failed: return "failed";
+    case RunStatus::PreviouslyFailed: return "failed before";
+  }
+  return "?";
+}
+
+std::string cache_key(const CampaignDesign& design, const CampaignPoint& point) {
+  const dem::RunOptions& o = design.run;
+  // Threads are left out: the DEM promises the same result for any thread count only within a
+  // build, but a cache made with 1 thread is as good a measurement as one made with 2.
+  const nlohmann::json key = {{"scenario_hash", scenario_hash(point.scenario)},
+                              {"dem_settings", dem::settings_to_json(design.settings)},
+                              {"duration_s", o.duration_s},
+                              {"output_interval_s", o.output_interval_s},
+                              {"seed", o.seed},
+                              {"engine_version", vibcon_version()}};
+  return text_hash(key.dump());
+}
+
+DataPoint point_from_result(const CampaignPoint& p, const nlohmann::json& r) {
+  DataPoint d;
+  d.id = p.id;
+  d.source = Source::Dem;
+  d.role = p.role;
+  d.overrides = p.overrides;
+  d.scenario = p.scenario;
+  d.velocity_m_s = units::mm_to_m(r.at("conveying_velocity_mm_s").get<double>());
+  d.velocity_spread_m_s = units::mm_to_m(r.at("conveying_velocity_stddev_mm_s").get<double>());
+  d.periods = r.at("measured_periods").get<int>();
+  d.velocity_sigma_m_s = mean_sigma(d.velocity_spread_m_s, d.periods);
+  d.allowed_states = {static_cast<FlowState>(r.at("flow_state").get<int>())};
+  d.dem_wall_time_s = r.value("wall_time_s", 0.0);  // settling included
+  return d;
+}
+
+namespace {
+
+constexpr const char* failed_file = "failed.json";
+
+nlohmann::json read_json(const fs::path& p) {
+  return nlohmann::json::parse(read_text_file(p.string()));
+}
+
+}  // namespace
+
+CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSettings& settings,
+                             const DemRunner& runner) {
+  if (settings.cache_dir.empty()) throw InputError("--cache: must be given");
+  if (design.points.empty()) throw InputError(design.path + ": the design is empty");
+  const fs::path cache(settings.cache_dir);
+  fs::create_directories(cache / "settled");
+
+  CampaignOutcome out;
+  out.dataset.name = design.name;
+  out.dataset.path = design.path;
+  out.dataset.base = design.base;
+  for (size_t i = 0; i < design.points.size(); ++i) {
+    const CampaignPoint& p = design.points[i];
+    const std::string key = cache_key(design, p);
+    const fs::path dir = cache / key;
+    RunRecord rec{p.id, key, RunStatus::Ran, 0.0, ""};
+    nlohmann::json result;
+    if (fs::exists(dir / dem::result_file)) {
+      result = read_json(dir / dem::result_file);
+      rec.status = RunStatus::Cached;
+    } else if (fs::exists(dir / failed_file) && !settings.retry_failed) {
+      rec.status = RunStatus::PreviouslyFailed;
+      rec.message = read_json(dir / failed_file).value("message", "");
+    } else {
+      fs::remove(dir / failed_file);
+      dem::RunOptions o = design.run;
+      o.output_dir = dir.string();
+      o.quiet = true;
+      o.resume = fs::exists(dir / dem::checkpoint_file);
+      const fs::path shared_bed = cache / "settled" / (dem::preparation_hash(p.scenario, design.settings, o.seed) + ".bin");
+      if (!o.resume && fs::exists(shared_bed)) o.settled_path = shared_bed.string();
+      rec.status = o.resume ? RunStatus::Resumed : RunStatus::Ran;
+      try {
+        result = runner(p.scenario, design.settings, o);
+        if (fs::exists(dir / dem::settled_file) && !fs::exists(shared_bed))
+          fs::copy_file(dir / dem::settled_file, shared_bed);
+      } catch (const InputError&) {
+        throw;  // bad input is the user's to fix, not a failed measurement
+      } catch (const std::exception& e) {
+        rec.status = RunStatus::Failed;
+        rec.message = e.what();
+        fs::create_directories(dir);
+        write_file_atomically(dir / failed_file,
+                              nlohmann::json{{"id", p.id}, {"message", rec.message},
+                                             {"overrides", p.overrides}, {"created_utc", utc_timestamp()}}
+                                      .dump(2) + "\n");
+      }
+    }
+    if (rec.status == RunStatus::Failed || rec.status == RunStatus::PreviouslyFailed) {
+      out.dataset.failed.push_back({p.id, p.overrides, rec.message});
+    } else {
+      DataPoint d = point_from_result(p, result);
+      rec.wall_time_s = d.dem_wall_time_s;
+      out.dataset.points.push_back(std::move(d));
+    }
+    out.runs.push_back(rec);
+    if (settings.on_run) settings.on_run(i + 1, design.points.size(), rec);
+  }
+  nlohmann::json prov = provenance(design.base, design.run.seed);
+  prov["campaign"] = design.path;
+  prov["cache"] = settings.cache_dir;
+  prov["dem_settings"] = dem::settings_to_json(design.settings);
+  prov["duration_s"] = design.run.duration_s;
+  out.dataset.provenance = prov;
+  return out;
+}
+
+}  // namespace vibcon::calibrate

@@ -1,0 +1,124 @@
+// Free parameters, bounds and the search coordinates of a calibration.
+#include "calibrate/parameter_space.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/input_error.hpp"
+
+namespace vibcon::calibrate {
+
+double ParameterSpace::to_value(size_t k, double u) const {
+  const FreeSpec& f = free[k];
+  u = std::clamp(u, 0.0, 1.0);
+  return f.logarithmic ? f.lower * std::pow(f.upper / f.lower, u) : f.lower + u * (f.upper - f.lower);
+}
+
+double ParameterSpace::to_unit(size_t k, double value) const {
+  const FreeSpec& f = free[k];
+  return f.logarithmic ? std::log(value / f.lower) / std::log(f.upper / f.lower)
+                       : (value - f.lower) / (f.upper - f.lower);
+}
+
+double ParameterSpace::value_per_unit(size_t k, double u) const {
+  const FreeSpec& f = free[k];
+  return f.logarithmic ? to_value(k, u) * std::log(f.upper / f.lower) : f.upper - f.lower;
+}
+
+ParameterValues ParameterSpace::values(const std::vector<double>& u) const {
+  ParameterValues v = fixed;
+  for (size_t k = 0; k < free.size(); ++k) v[free[k].name] = to_value(k, u[k]);
+  return v;
+}
+
+namespace {
+
+const FreeParameter& declared(const std::vector<FreeParameter>& params, const Model& m,
+                              const std::string& name, const std::string& option) {
+  auto it = std::find_if(params.begin(), params.end(), [&](const FreeParameter& p) { return p.name == name; });
+  if (it == params.end()) {
+    std::string known;
+    for (const auto& p : params) known += (known.empty() ? "" : ", ") + p.name;
+    throw InputError(option + " " + name + ": " + m.name() + " has no such parameter; it has " +
+                     (known.empty() ? "none" : known));
+  }
+  return *it;
+}
+
+std::pair<std::string, std::string> split(const std::string& item, char sep, const std::string& option,
+                                          const std::string& form) {
+  const auto at = item.find(sep);
+  if (at == std::string::npos || at == 0 || at + 1 == item.size())
+    throw InputError(option + " " + item + ": expected " + form);
+  return {item.substr(0, at), item.substr(at + 1)};
+}
+
+double parse_number(const std::string& text, const std::string& what) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v)) throw InputError(what + " = " + text + ": must be a finite number");
+  return v;
+}
+
+}  // namespace
+
+ParameterSpace make_parameter_space(const Model& model, const std::vector<std::string>& free_names,
+                                    const std::vector<std::string>& bounds,
+                                    const std::vector<std::string>& fixed) {
+  const auto params = model.parameters();
+  ParameterSpace space;
+  for (const auto& p : params) space.fixed[p.name] = p.default_value;
+
+  std::vector<std::string> names = free_names;
+  if (names.empty())
+    for (const auto& p : params)
+      if (!p.whole_number) names.push_back(p.name);
+  for (const auto& item : fixed) {
+    const auto [name, text] = split(item, '=', "--fix", "NAME=VALUE");
+    const FreeParameter& p = declared(params, model, name, "--fix");
+    const double v = parse_number(text, "--fix " + name);
+    require_in_closed("--fix " + name, v, p.lower, p.upper);
+    space.fixed[name] = v;
+    names.erase(std::remove(names.begin(), names.end(), name), names.end());
+    if (std::find(free_names.begin(), free_names.end(), name) != free_names.end())
+      throw InputError("--fix " + name + ": also named in --free");
+  }
+  for (const auto& name : names) {
+    const FreeParameter& p = declared(params, model, name, "--free");
+    if (p.whole_number)
+      throw InputError("--free " + name + ": only whole values are valid, so it cannot be fitted; "
+                       "hold it with --fix " + name + "=VALUE and compare fits");
+    if (std::any_of(space.free.begin(), space.free.end(), [&](const FreeSpec& f) { return f.name == name; }))
+      throw InputError("--free " + name + ": named twice");
+    space.free.push_back({p.name, p.unit, p.lower, p.upper, p.default_value, false});
+  }
+  if (space.free.empty())
+    throw InputError("model " + model.name() + ": no free parameter to fit (name some with --free)");
+
+  for (const auto& item : bounds) {
+    const auto [name, range] = split(item, '=', "--bounds", "NAME=LOWER:UPPER");
+    const auto [lo_text, hi_text] = split(range, ':', "--bounds " + name, "LOWER:UPPER");
+    auto it = std::find_if(space.free.begin(), space.free.end(), [&](const FreeSpec& f) { return f.name == name; });
+    if (it == space.free.end()) throw InputError("--bounds " + name + ": not a free parameter of this fit");
+    const FreeParameter& p = declared(params, model, name, "--bounds");
+    const double lo = parse_number(lo_text, "--bounds " + name + " lower");
+    const double hi = parse_number(hi_text, "--bounds " + name + " upper");
+    std::ostringstream why;
+    why << "the model allows [" << p.lower << ", " << p.upper << "] and the bounds must hold the default "
+        << p.default_value;
+    if (!(lo < hi) || lo < p.lower || hi > p.upper || p.default_value < lo || p.default_value > hi)
+      throw InputError("--bounds " + item + ": " + why.str());
+    it->lower = lo;
+    it->upper = hi;
+  }
+  for (FreeSpec& f : space.free) f.logarithmic = f.lower > 0.0 && f.upper / f.lower >= 100.0;
+  return space;
+}
+
+}  // namespace vibcon::calibrate

@@ -1,0 +1,120 @@
+// Jacobian, covariance, goodness of fit and leave-one-out error of a fit.
+#include "calibrate/uncertainty.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vibcon::calibrate {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<double> residuals_at(const FitProblem& p, const std::vector<double>& u, int threads) {
+  const auto preds = predict_points(*p.model, p.space.values(u), p.points, p.predict, threads);
+  return residuals(p.points, preds, p.objective);
+}
+
+// d r / d value (physical units), central differences in unit coordinates inside the box.
+Eigen::MatrixXd jacobian(const FitProblem& p, const FitResult& r, int threads) {
+  const size_t m = r.residuals.size(), n = r.u.size();
+  Eigen::MatrixXd J(m, n);
+  const double h = 1e-3;
+  for (size_t k = 0; k < n; ++k) {
+    std::vector<double> up = r.u, down = r.u;
+    up[k] = std::min(1.0, r.u[k] + h);
+    down[k] = std::max(0.0, r.u[k] - h);
+    const auto rp = residuals_at(p, up, threads), rm = residuals_at(p, down, threads);
+    const double dvalue = p.space.to_value(k, up[k]) - p.space.to_value(k, down[k]);
+    for (size_t i = 0; i < m; ++i) J(i, k) = (rp[i] - rm[i]) / dvalue;
+  }
+  return J;
+}
+
+}  // namespace
+
+FitReport analyse_fit(const FitProblem& p, const FitResult& r, const FitSettings& settings) {
+  FitReport rep;
+  const auto slots = residual_layout(p.points);
+  for (const auto& s : slots) (s.kind == ResidualKind::Velocity ? rep.velocity_residuals : rep.state_residuals)++;
+  const size_t n = r.u.size();
+  const Eigen::MatrixXd J = jacobian(p, r, settings.threads);
+  const Eigen::MatrixXd JtJ = J.transpose() * J;
+
+  // Degrees of freedom from the velocity residuals: a satisfied state residual carries no
+  // information about the parameters' scatter.
+  const int dof = rep.velocity_residuals - static_cast<int>(n);
+  rep.residual_variance = dof > 0 ? r.cost / dof : nan;
+
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(JtJ);
+  const double largest = eig.eigenvalues().cwiseAbs().maxCoeff();
+  const bool singular = !(eig.eigenvalues().minCoeff() > 1e-10 * largest) || largest == 0.0;
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(n, n, nan);
+  if (!singular) cov = rep.residual_variance * JtJ.inverse();
+  rep.correlation = Eigen::MatrixXd::Constant(n, n, nan);
+  for (size_t a = 0; a < n; ++a) {
+    const FreeSpec& f = p.space.free[a];
+    const bool dead = J.col(a).norm() == 0.0;
+    if (dead || singular) rep.unidentifiable.push_back(f.name);
+    const double se = singular ? nan : std::sqrt(cov(a, a));
+    rep.estimates.push_back({f.name, f.unit, r.values.at(f.name), se, f.lower, f.upper,
+                             r.u[a] < 1e-3 || r.u[a] > 1.0 - 1e-3});
+    for (size_t b = 0; b < n; ++b)
+      if (!singular) rep.correlation(a, b) = cov(a, b) / std::sqrt(cov(a, a) * cov(b, b));
+  }
+  if (singular && rep.unidentifiable.size() == 0)
+    for (const auto& f : p.space.free) rep.unidentifiable.push_back(f.name);
+
+  // Hat-matrix diagonal for the PRESS leave-one-out errors.
+  Eigen::VectorXd hat = Eigen::VectorXd::Constant(J.rows(), nan);
+  if (!singular) {
+    const Eigen::MatrixXd inv = JtJ.inverse();
+    for (Eigen::Index i = 0; i < J.rows(); ++i) hat(i) = J.row(i) * inv * J.row(i).transpose();
+  }
+
+  double ss_res = 0.0, ss_tot = 0.0, wsum = 0.0, wmean = 0.0, sq = 0.0, loo_sq = 0.0;
+  int loo_count = 0;
+  for (size_t i = 0; i < p.points.size(); ++i) {
+    const DataPoint& d = p.points[i];
+    if (!d.velocity_m_s) continue;
+    const double w = point_weight(d, p.objective) / std::pow(velocity_sigma(d, p.objective), 2);
+    wsum += w;
+    wmean += w * *d.velocity_m_s;
+  }
+  if (wsum > 0.0) wmean /= wsum;
+  for (size_t i = 0, slot = 0; i < p.points.size(); ++i) {
+    const DataPoint& d = p.points[i];
+    PointRow row{d.id, d.source, d.velocity_m_s.has_value(), nan, nan,
+                 r.predictions[i].conveying_velocity_m_s, nan, !d.allowed_states.empty(),
+                 d.allowed_states, classify_flow(r.predictions[i].conveying_velocity_m_s), true};
+    if (d.velocity_m_s) {
+      row.observed_m_s = *d.velocity_m_s;
+      row.sigma_m_s = velocity_sigma(d, p.objective);
+      const double e = row.model_m_s - row.observed_m_s;
+      const double w = point_weight(d, p.objective) / std::pow(row.sigma_m_s, 2);
+      ss_res += w * e * e;
+      ss_tot += w * std::pow(row.observed_m_s - wmean, 2);
+      sq += e * e;
+      const double h = hat(static_cast<Eigen::Index>(slot));
+      if (std::isfinite(h) && h < 1.0 - 1e-9 && point_weight(d, p.objective) > 0.0) {
+        row.loo_error_m_s = e / (1.0 - h);
+        loo_sq += row.loo_error_m_s * row.loo_error_m_s;
+        ++loo_count;
+      }
+      ++slot;
+    }
+    if (row.has_state) {
+      row.state_ok = state_agrees(d, row.model_m_s);
+      rep.states_agreeing += row.state_ok ? 1 : 0;
+      ++slot;
+    }
+    rep.rows.push_back(row);
+  }
+  rep.r_squared = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : nan;
+  rep.rms_error_m_s = rep.velocity_residuals ? std::sqrt(sq / rep.velocity_residuals) : nan;
+  rep.loo_rms_error_m_s = loo_count ? std::sqrt(loo_sq / loo_count) : nan;
+  return rep;
+}
+
+}  // namespace vibcon::calibrate

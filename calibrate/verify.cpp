@@ -1,0 +1,72 @@
+// Model against held-out DEM points, one at a time so each prediction is timed on its own.
+#include "calibrate/verify.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/units.hpp"
+
+namespace vibcon::calibrate {
+
+bool within_goal(double model_m_s, double dem_m_s) {
+  return std::abs(model_m_s - dem_m_s) <= std::max(0.2 * std::abs(dem_m_s), 0.5e-3);
+}
+
+std::vector<DataPoint> held_out_points(const Dataset& d, bool all) {
+  std::vector<DataPoint> out;
+  for (const DataPoint& p : d.points)
+    if (p.source == Source::Dem && p.velocity_m_s && (all || p.role == Role::Verify)) out.push_back(p);
+  return out;
+}
+
+namespace {
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+}  // namespace
+
+VerifySummary verify_model(const Model& model, const ParameterValues& params, const std::string& calibration,
+                           const std::vector<DataPoint>& points, const PredictOptions& options) {
+  VerifySummary s;
+  s.model = model.name();
+  s.calibration = calibration;
+  std::vector<double> errors, times, ratios;
+  int within = 0, agree = 0;
+  for (const DataPoint& p : points) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Prediction pred = model.predict(p.scenario, params, options);
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    VerifyRow r;
+    r.id = p.id;
+    r.dem_m_s = *p.velocity_m_s;
+    r.dem_spread_m_s = p.velocity_spread_m_s;
+    r.model_m_s = pred.conveying_velocity_m_s;
+    r.error_m_s = r.model_m_s - r.dem_m_s;
+    r.within_goal = within_goal(r.model_m_s, r.dem_m_s);
+    r.dem_state = p.allowed_states.empty() ? classify_flow(r.dem_m_s) : p.allowed_states.front();
+    r.model_state = classify_flow(r.model_m_s);
+    r.state_ok = r.dem_state == r.model_state;
+    r.dem_time_s = p.dem_wall_time_s;
+    r.model_time_s = t;
+    errors.push_back(std::abs(r.error_m_s));
+    times.push_back(t);
+    if (r.dem_time_s > 0.0 && t > 0.0) ratios.push_back(r.dem_time_s / t);
+    within += r.within_goal;
+    agree += r.state_ok;
+    s.rows.push_back(r);
+  }
+  const double n = static_cast<double>(points.size());
+  s.median_abs_error_m_s = median(errors);
+  s.worst_abs_error_m_s = errors.empty() ? std::nan("") : *std::max_element(errors.begin(), errors.end());
+  s.within_goal_rate = n > 0 ? within / n : std::nan("");
+  s.state_agreement_rate = n > 0 ? agree / n : std::nan("");
+  s.median_model_time_s = median(times);
+  s.median_time_ratio = median(ratios);
+  return s;
+}
+
+}  // namespace vibcon::calibrate

@@ -1,0 +1,43 @@
+// Verification: calibrated models against DEM points they were not fitted to. Per point the
+// DEM v_c and spread, the model's v_c, the error, whether the states agree, and both times;
+// per model the median and worst |error|, the share within the goal (20 % or 0.5 mm/s,
+// whichever is larger), the state agreement rate and the DEM/model time ratio.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "calibrate/dataset.hpp"
+#include "models/model.hpp"
+
+namespace vibcon::calibrate {
+
+struct VerifyRow {
+  std::string id;
+  double dem_m_s, dem_spread_m_s;
+  double model_m_s;
+  double error_m_s;   // model - DEM
+  bool within_goal;
+  FlowState dem_state, model_state;
+  bool state_ok;
+  double dem_time_s, model_time_s;
+};
+
+struct VerifySummary {
+  std::string model;
+  std::string calibration;  // file used, or "defaults"
+  std::vector<VerifyRow> rows;
+  double median_abs_error_m_s = 0.0, worst_abs_error_m_s = 0.0;
+  double within_goal_rate = 0.0, state_agreement_rate = 0.0;
+  double median_model_time_s = 0.0, median_time_ratio = 0.0;  // DEM / model
+};
+
+// |error| <= max(0.2 |v_DEM|, 0.5 mm/s): the goal of issue-level verification.
+bool within_goal(double model_m_s, double dem_m_s);
+
+// Points with a DEM velocity, in dataset order: role verify (or every one when `all`).
+std::vector<DataPoint> held_out_points(const Dataset& d, bool all);
+
+VerifySummary verify_model(const Model& model, const ParameterValues& params, const std::string& calibration,
+                           const std::vector<DataPoint>& points, const PredictOptions& options);
+
+}  // namespace vibcon::calibrate

@@ -1,0 +1,6 @@
+vibcon_add_test_suite(calibrate_tests
+  campaign_test.cpp
+  dataset_test.cpp
+  fit_test.cpp
+  objective_test.cpp
+  LIBS vibcon_calibrate)

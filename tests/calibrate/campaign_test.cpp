@@ -1,0 +1,173 @@
+// Campaigns: Latin hypercube strata, the run cache, resume after an interruption, failed runs
+// recorded and skipped. The DEM is replaced by an injected runner that writes what the real one
+// writes (checkpoint, settled state, result), so the cache logic is tested in milliseconds.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "calibrate/campaign.hpp"
+#include "core/input_error.hpp"
+#include "core/text_file.hpp"
+#include "dem/system.hpp"
+
+using namespace vibcon;
+using namespace vibcon::calibrate;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("vibcon-calibrate-test-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path write_campaign(const fs::path& dir, const std::string& body) {
+  const fs::path p = dir / "campaign.toml";
+  std::ofstream(p) << body;
+  return p;
+}
+
+const char* five_points = R"(
+name = "tiny"
+seed = 3
+[dem]
+duration_s = 0.1
+[[group]]
+name = "amp"
+points = [{amplitude_mm = 0.2}, {amplitude_mm = 0.3}, {amplitude_mm = 0.4}]
+[[group]]
+name = "held"
+role = "verify"
+latin_hypercube = 2
+ranges = {frequency_hz = [30.0, 50.0]}
+)";
+
+struct Interrupted {};  // not a std::exception: escapes the campaign like a kill would
+
+// Writes what run_dem writes. Counts calls per output folder and remembers resume flags.
+struct FakeDem {
+  std::map<std::string, int> calls;
+  std::set<std::string> resumed;
+  int interrupt_at_call = -1;  // throws Interrupted at this call, after writing a checkpoint
+  int total = 0;
+  std::string blow_up_amplitude_mm;
+
+  nlohmann::json operator()(const Scenario& s, const dem::DemSettings&, const dem::RunOptions& o) {
+    ++total;
+    calls[o.output_dir]++;
+    if (o.resume) resumed.insert(o.output_dir);
+    fs::create_directories(o.output_dir);
+    write_file_atomically(fs::path(o.output_dir) / dem::checkpoint_file, "state");
+    if (total == interrupt_at_call) throw Interrupted{};
+    const double a_mm = s.drive.amplitude_m() * 1e3;
+    if (!blow_up_amplitude_mm.empty() && std::abs(a_mm - std::stod(blow_up_amplitude_mm)) < 1e-9)
+      throw dem::BlowUp("particle 7 overlaps by 0.5 radius");
+    nlohmann::json r = {{"conveying_velocity_mm_s", 10.0 * a_mm},
+                        {"conveying_velocity_stddev_mm_s", 0.1},
+                        {"measured_periods", 4},
+                        {"flow_state", 3},
+                        {"wall_time_s", 12.0}};
+    write_file_atomically(fs::path(o.output_dir) / dem::result_file, r.dump());
+    return r;
+  }
+};
+
+DemRunner runner_of(FakeDem& f) {
+  return [&f](const Scenario& s, const dem::DemSettings& d, const dem::RunOptions& o) { return f(s, d, o); };
+}
+
+}  // namespace
+
+TEST_CASE("Latin hypercube: one sample per stratum in every variable, reproducible by seed", "[calibrate][campaign]") {
+  const auto a = latin_hypercube(8, {{0.0, 1.0}, {10.0, 20.0}}, 42);
+  const auto b = latin_hypercube(8, {{0.0, 1.0}, {10.0, 20.0}}, 42);
+  CHECK(a == b);
+  CHECK(a != latin_hypercube(8, {{0.0, 1.0}, {10.0, 20.0}}, 43));
+  for (int k = 0; k < 2; ++k) {
+    std::set<int> strata;
+    for (const auto& s : a) strata.insert(static_cast<int>((s[k] - (k ? 10.0 : 0.0)) / (k ? 10.0 : 1.0) * 8));
+    CHECK(strata.size() == 8);
+  }
+}
+
+TEST_CASE("campaign design expands groups and refuses an empty design", "[calibrate][campaign]") {
+  const fs::path dir = fresh_dir("design");
+  const CampaignDesign d = read_campaign(write_campaign(dir, five_points).string());
+  REQUIRE(d.points.size() == 5);
+  CHECK(d.points[0].id == "amp-01");
+  CHECK(d.points[3].role == Role::Verify);
+  CHECK(d.run.duration_s == 0.1);
+  CHECK_THROWS_WITH(read_campaign(write_campaign(dir, "name = \"x\"\n").string()), Catch::Contains("empty"));
+  CHECK_THROWS_AS(read_campaign(write_campaign(dir, "[[group]]\nname = \"g\"\npoints = [{amplitude = 1.0}]\n").string()),
+                  InputError);
+}
+
+TEST_CASE("an interrupted campaign redoes none of its finished runs and resumes the one in progress",
+          "[calibrate][campaign]") {
+  const fs::path dir = fresh_dir("resume");
+  const CampaignDesign d = read_campaign(write_campaign(dir, five_points).string());
+  CampaignSettings cs;
+  cs.cache_dir = (dir / "cache").string();
+
+  FakeDem first;
+  first.interrupt_at_call = 3;  // two runs finish, the third is killed after a checkpoint
+  CHECK_THROWS_AS(run_campaign(d, cs, runner_of(first)), Interrupted);
+  CHECK(first.total == 3);
+
+  FakeDem second;
+  const CampaignOutcome out = run_campaign(d, cs, runner_of(second));
+  CHECK(second.total == 3);  // the interrupted one and the two never started
+  for (int i = 0; i < 2; ++i)
+    CHECK(second.calls.count((fs::path(cs.cache_dir) / cache_key(d, d.points[i])).string()) == 0);
+  const std::string third = (fs::path(cs.cache_dir) / cache_key(d, d.points[2])).string();
+  CHECK(second.resumed == std::set<std::string>{third});
+  REQUIRE(out.dataset.points.size() == 5);
+  CHECK(out.runs[0].status == RunStatus::Cached);
+  CHECK(out.runs[2].status == RunStatus::Resumed);
+  CHECK(out.dataset.points[1].velocity_m_s.value() == Approx(3e-3));
+
+  FakeDem third_pass;
+  run_campaign(d, cs, runner_of(third_pass));
+  CHECK(third_pass.total == 0);
+}
+
+TEST_CASE("a run that blows up is recorded as failed, the campaign goes on, and it is not retried",
+          "[calibrate][campaign]") {
+  const fs::path dir = fresh_dir("failed");
+  const CampaignDesign d = read_campaign(write_campaign(dir, five_points).string());
+  CampaignSettings cs;
+  cs.cache_dir = (dir / "cache").string();
+  FakeDem f;
+  f.blow_up_amplitude_mm = "0.3";
+  const CampaignOutcome out = run_campaign(d, cs, runner_of(f));
+  CHECK(f.total == 5);
+  REQUIRE(out.dataset.failed.size() == 1);
+  CHECK(out.dataset.failed[0].id == "amp-02");
+  CHECK_THAT(out.dataset.failed[0].message, Catch::Contains("overlaps"));
+  CHECK(out.dataset.points.size() == 4);
+
+  FakeDem again;
+  const CampaignOutcome out2 = run_campaign(d, cs, runner_of(again));
+  CHECK(again.total == 0);
+  CHECK(out2.runs[1].status == RunStatus::PreviouslyFailed);
+  cs.retry_failed = true;
+  run_campaign(d, cs, runner_of(again));
+  CHECK(again.total == 1);
+}
+
+TEST_CASE("the cache key changes with the scenario and the DEM settings, not with threads", "[calibrate][campaign]") {
+  const fs::path dir = fresh_dir("key");
+  CampaignDesign d = read_campaign(write_campaign(dir, five_points).string());
+  const std::string k = cache_key(d, d.points[0]);
+  CHECK(k != cache_key(d, d.points[1]));
+  d.run.threads = 2;
+  CHECK(k == cache_key(d, d.points[0]));
+  d.settings.rayleigh_fraction = 0.2;
+  CHECK(k != cache_key(d, d.points[0]));
+}

@@ -1,0 +1,71 @@
+// Datasets: the shipped paper facts read and say what the paper says; missing or bad fields
+// are refused with the field named; a dataset survives writing and reading back.
+#include <catch2/catch.hpp>
+
+#include "calibrate/dataset.hpp"
+#include "core/data_paths.hpp"
+#include "core/input_error.hpp"
+#include "core/scenario_io.hpp"
+
+using namespace vibcon;
+using namespace vibcon::calibrate;
+
+namespace {
+nlohmann::json minimal() {
+  return nlohmann::json::parse(R"({"format": "vibcon-dataset", "version": 1, "points": [
+    {"id": "a", "source": "dem", "overrides": {"amplitude_mm": 0.4}, "v_c_mm_s": 5.0, "v_c_spread_mm_s": 0.4, "periods": 16}]})");
+}
+}  // namespace
+
+TEST_CASE("the shipped paper facts encode thresholds on both sides and R_c through core", "[calibrate][dataset]") {
+  const Dataset d = read_dataset(data_file("datasets/paper-facts.json").string());
+  auto find = [&](const std::string& id) -> const DataPoint& {
+    for (const auto& p : d.points) if (p.id == id) return p;
+    FAIL("no point " << id);
+    throw;
+  };
+  CHECK(find("amplitude-threshold-below").allowed_states.size() == 2);
+  CHECK(find("amplitude-threshold-above").allowed_states == std::vector<FlowState>{FlowState::Conveyed});
+  const DataPoint& rc = find("rate-gamma3.9-70hz");
+  REQUIRE(rc.rate_per_s);
+  // R_c = v_c W h / V_tot, so v_c = R_c V_tot / (W h) = R_c * trough length for the paper's bed.
+  CHECK(*rc.velocity_m_s == Approx(0.072 * rc.scenario.trough.length_m).epsilon(1e-9));
+  CHECK(conveying_rate_per_s(*rc.velocity_m_s, rc.scenario) == Approx(0.072));
+  for (const auto& p : d.points) CHECK((p.source == Source::Experiment || p.note.find("paper") != std::string::npos));
+}
+
+TEST_CASE("the sigma of a DEM mean is its spread over sqrt(periods)", "[calibrate][dataset]") {
+  const Dataset d = parse_dataset(minimal(), "mem");
+  CHECK(d.points[0].velocity_sigma_m_s == Approx(0.1e-3));
+}
+
+TEST_CASE("missing or bad fields are refused, naming the point and the field", "[calibrate][dataset]") {
+  auto j = minimal();
+  j["points"][0].erase("v_c_spread_mm_s");
+  CHECK_THROWS_WITH(parse_dataset(j, "mem"), Catch::Contains("(a) v_c_spread_mm_s: missing"));
+  j = minimal();
+  j["points"][0].erase("source");
+  CHECK_THROWS_WITH(parse_dataset(j, "mem"), Catch::Contains("source: missing"));
+  j = minimal();
+  j["points"][0]["overrides"] = {{"amplitude", 0.4}};
+  CHECK_THROWS_WITH(parse_dataset(j, "mem"), Catch::Contains("unknown override"));
+  j = minimal();
+  j["points"][0].erase("v_c_mm_s");
+  CHECK_THROWS_WITH(parse_dataset(j, "mem"), Catch::Contains("observes nothing"));
+  j = minimal();
+  j["points"][0]["state"] = 4;
+  CHECK_THROWS_AS(parse_dataset(j, "mem"), InputError);
+  j = minimal();
+  j.erase("version");
+  CHECK_THROWS_AS(parse_dataset(j, "mem"), InputError);
+}
+
+TEST_CASE("a dataset written and read back is the same dataset (same hash of content)", "[calibrate][dataset]") {
+  const Dataset a = parse_dataset(minimal(), "mem");
+  const Dataset b = parse_dataset(dataset_to_json(a), "mem2");
+  const Dataset c = parse_dataset(dataset_to_json(b), "mem3");
+  REQUIRE(b.points.size() == 1);
+  CHECK(scenario_hash(b.points[0].scenario) == scenario_hash(a.points[0].scenario));
+  CHECK(*b.points[0].velocity_m_s == Approx(*a.points[0].velocity_m_s));
+  CHECK(b.hash == c.hash);
+}
