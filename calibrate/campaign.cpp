@@ -26,6 +26,7 @@ const char* run_status_name(RunStatus s) {
     case RunStatus::Ran: return "ran";
     case RunStatus::Failed: return "failed";
     case RunStatus::PreviouslyFailed: return "failed before";
+    case RunStatus::NotRun: return "not run yet";
   }
   return "?";
 }
@@ -77,6 +78,7 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
   fs::create_directories(cache / "settled");
 
   CampaignOutcome out;
+  nlohmann::json not_run = nlohmann::json::array();
   out.dataset.name = design.name;
   out.dataset.path = design.path;
   out.dataset.base = design.base;
@@ -92,6 +94,9 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
     } else if (fs::exists(dir / failed_file) && !settings.retry_failed) {
       rec.status = RunStatus::PreviouslyFailed;
       rec.message = read_json(dir / failed_file).value("message", "");
+    } else if (settings.cached_only) {
+      rec.status = RunStatus::NotRun;
+      rec.message = fs::exists(dir / dem::checkpoint_file) ? "in progress (checkpoint kept)" : "";
     } else {
       fs::remove(dir / failed_file);
       dem::RunOptions o = design.run;
@@ -119,6 +124,8 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
     }
     if (rec.status == RunStatus::Failed || rec.status == RunStatus::PreviouslyFailed) {
       out.dataset.failed.push_back({p.id, p.overrides, rec.message});
+    } else if (rec.status == RunStatus::NotRun) {
+      not_run.push_back(p.id);
     } else {
       DataPoint d = point_from_result(p, result);
       rec.wall_time_s = d.dem_wall_time_s;
@@ -132,6 +139,7 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
   prov["cache"] = settings.cache_dir;
   prov["dem_settings"] = dem::settings_to_json(design.settings);
   prov["duration_s"] = design.run.duration_s;
+  prov["not_run"] = not_run;  // points of the design still missing from this dataset
   out.dataset.provenance = prov;
   return out;
 }

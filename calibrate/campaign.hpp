@@ -21,7 +21,7 @@ namespace vibcon::calibrate {
 using DemRunner = std::function<nlohmann::json(const Scenario&, const dem::DemSettings&, const dem::RunOptions&)>;
 DemRunner embedded_dem_runner();
 
-enum class RunStatus { Cached, Resumed, Ran, Failed, PreviouslyFailed };
+enum class RunStatus { Cached, Resumed, Ran, Failed, PreviouslyFailed, NotRun };
 const char* run_status_name(RunStatus s);
 
 struct RunRecord {
@@ -35,6 +35,7 @@ struct RunRecord {
 struct CampaignSettings {
   std::string cache_dir;
   bool retry_failed = false;
+  bool cached_only = false;  // run nothing: the dataset of the runs finished so far
   bool quiet = false;
   // Called after each run with (runs done, runs total, record): progress display.
   std::function<void(size_t, size_t, const RunRecord&)> on_run;

@@ -1,5 +1,7 @@
 # cli: the one `vibcon` executable; thin, every command calls the libraries.
 add_executable(vibcon
+  calibrate_command.cpp
+  campaign_command.cpp
   compare_command.cpp
   dem_command.cpp
   main.cpp
@@ -10,6 +12,7 @@ add_executable(vibcon
   gnuplot.cpp
   scenario_options.cpp
   sweep_command.cpp
+  verify_command.cpp
 )
-target_link_libraries(vibcon PRIVATE vibcon_models vibcon_optimize vibcon_dem CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_link_libraries(vibcon PRIVATE vibcon_models vibcon_optimize vibcon_dem vibcon_calibrate CLI11::CLI11 OpenMP::OpenMP_CXX)
 install(TARGETS vibcon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,5 +10,8 @@ void register_sweep_command(CLI::App& app);
 void register_optimize_command(CLI::App& app);
 void register_compare_command(CLI::App& app);
 void register_dem_command(CLI::App& app);
+void register_campaign_command(CLI::App& app);
+void register_calibrate_command(CLI::App& app);
+void register_verify_command(CLI::App& app);
 
 }  // namespace vibcon::cli

@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   vibcon::cli::register_optimize_command(app);
   vibcon::cli::register_compare_command(app);
   vibcon::cli::register_dem_command(app);
+  vibcon::cli::register_campaign_command(app);
+  vibcon::cli::register_calibrate_command(app);
+  vibcon::cli::register_verify_command(app);
 
   try {
     app.parse(argc, argv);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "calibrate/calibration_file.hpp"
 #include "core/input_error.hpp"
 #include "models/registry.hpp"
 
@@ -14,12 +15,29 @@ void add_model_options(CLI::App& cmd, ModelOptions& o) {
   cmd.add_option("-m,--model", o.model, "Reduced model: " + names)->capture_default_str();
   cmd.add_option("-p,--param", o.params,
                  "Model parameter override NAME=VALUE (repeatable; see `vibcon models`)");
+  cmd.add_option("--calibration", o.calibration,
+                 "Calibration JSON of the model (default: data/calibrations/<model>.json when "
+                 "shipped; none: the model's defaults)");
+}
+
+namespace {
+std::optional<calibrate::Calibration> calibration_of(const ModelOptions& o, const Model& model) {
+  if (o.calibration == "none") return std::nullopt;
+  if (o.calibration.empty()) return calibrate::shipped_calibration(model);
+  return calibrate::read_calibration(o.calibration, model);
+}
+}  // namespace
+
+std::string chosen_calibration(const ModelOptions& o, const Model& model) {
+  const auto c = calibration_of(o, model);
+  return c ? c->path : "model defaults";
 }
 
 const Model& chosen_model(const ModelOptions& o) { return find_model(o.model); }
 
 ParameterValues chosen_parameters(const ModelOptions& o, const Model& model) {
-  ParameterValues given;
+  const auto calibration = calibration_of(o, model);
+  ParameterValues given = calibration ? calibration->parameters : ParameterValues{};
   for (const auto& item : o.params) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0)

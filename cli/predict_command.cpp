@@ -81,6 +81,7 @@ void run(const PredictOptionsCli& o) {
     nlohmann::json j = prediction_to_json(p);
     j["wall_time_ms"] = wall_ms;
     j["parameters"] = params;
+    j["calibration"] = chosen_calibration(o.model, model);
     j["scenario"] = scenario_to_json(s);
     j["provenance"] = provenance(s, 0);
     std::cout << j.dump(2) << "\n";

@@ -1,0 +1,79 @@
+// `vibcon campaign`: the embedded DEM over a design of experiments from a campaign file, each
+// run cached (restarts redo nothing finished and resume the run in progress), progress with an
+// ETA over the whole campaign, failed runs recorded; writes the dataset JSON.
+#include <cstdio>
+#include <memory>
+
+#include "calibrate/campaign.hpp"
+#include "cli/commands.hpp"
+#include "core/input_error.hpp"
+#include "core/progress.hpp"
+#include "core/text_file.hpp"
+#include "core/units.hpp"
+
+namespace vibcon::cli {
+
+namespace {
+
+struct CampaignOptionsCli {
+  std::string campaign_path;
+  std::string cache_dir;
+  std::string output;
+  bool retry_failed = false;
+  bool cached_only = false;
+  bool quiet = false;
+  bool list = false;
+  int threads = 0;  // 0: the campaign file's
+};
+
+void run(const CampaignOptionsCli& o) {
+  calibrate::CampaignDesign design = calibrate::read_campaign(o.campaign_path);
+  if (o.threads < 0 || o.threads > 256) throw_bad_field("--threads", o.threads, "must be in [0, 256]");
+  if (o.threads > 0) design.run.threads = o.threads;
+  if (o.list) {
+    for (const auto& p : design.points)
+      std::printf("%-14s %-6s %s  %s\n", p.id.c_str(), calibrate::role_name(p.role),
+                  calibrate::cache_key(design, p).c_str(), p.overrides.dump().c_str());
+    return;
+  }
+  require_writable_output("--output", o.output);
+  calibrate::CampaignSettings cs;
+  cs.cache_dir = o.cache_dir;
+  cs.retry_failed = o.retry_failed;
+  cs.cached_only = o.cached_only;
+  Progress progress(static_cast<double>(design.points.size()), "runs", o.quiet);
+  cs.on_run = [&](size_t done, size_t total, const calibrate::RunRecord& r) {
+    progress.update(static_cast<double>(done), r.id);
+    if (o.quiet) return;
+    std::fprintf(stdout, "[%zu/%zu] %-14s %-13s %s%s\n", done, total, r.id.c_str(),
+                 calibrate::run_status_name(r.status), r.cache_key.c_str(),
+                 r.message.empty() ? "" : ("  " + r.message).c_str());
+    std::fflush(stdout);
+  };
+  const auto out = calibrate::run_campaign(design, cs, calibrate::embedded_dem_runner());
+  progress.finish();
+  write_file_atomically(o.output, calibrate::dataset_to_json(out.dataset).dump(2) + "\n");
+  if (o.quiet) return;
+  std::printf("vibcon campaign: %zu runs, %zu measured, %zu failed, %zu not run yet; dataset %s\n", out.runs.size(),
+              out.dataset.points.size(), out.dataset.failed.size(),
+              out.runs.size() - out.dataset.points.size() - out.dataset.failed.size(), o.output.c_str());
+  for (const auto& f : out.dataset.failed) std::printf("  failed %s: %s\n", f.id.c_str(), f.message.c_str());
+}
+
+}  // namespace
+
+void register_campaign_command(CLI::App& app) {
+  auto o = std::make_shared<CampaignOptionsCli>();
+  CLI::App* cmd = app.add_subcommand("campaign", "Run the embedded DEM over a design of experiments (cached, resumable) and write the dataset");
+  cmd->add_option("campaign", o->campaign_path, "Campaign file (TOML; see calibrate/README.md)")->required();
+  cmd->add_option("--cache", o->cache_dir, "Run cache folder: one subfolder per run, named by its hash")->required();
+  cmd->add_option("-o,--output", o->output, "Dataset JSON to write")->required();
+  cmd->add_flag("--retry-failed", o->retry_failed, "Run again the points that failed before");
+  cmd->add_flag("--cached-only", o->cached_only, "Run nothing: write the dataset of the runs finished so far");
+  cmd->add_option("--threads", o->threads, "OpenMP threads per run (default: the campaign file's)");
+  cmd->add_flag("--list", o->list, "Print the expanded points and their cache keys, run nothing");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress line and no per-run lines");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace vibcon::cli

@@ -1,0 +1,149 @@
+// `vibcon verify`: calibrated models against DEM points held out of their fit: a table per
+// model, the summary (median and worst |error|, share within the goal, state agreement, model
+// time against DEM time) and a parity plot, one colour per model, as PNG and SVG.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "calibrate/calibration_file.hpp"
+#include "calibrate/verify.hpp"
+#include "cli/commands.hpp"
+#include "cli/gnuplot.hpp"
+#include "core/input_error.hpp"
+#include "core/provenance.hpp"
+#include "core/text_file.hpp"
+#include "core/units.hpp"
+#include "models/registry.hpp"
+
+namespace vibcon::cli {
+
+namespace {
+
+struct VerifyOptionsCli {
+  std::vector<std::string> data;
+  std::vector<std::string> models;
+  std::vector<std::string> calibrations;  // MODEL=FILE
+  std::string plot_prefix;
+  std::string json_path;
+  bool all = false;
+};
+
+std::string calibration_for(const VerifyOptionsCli& o, const std::string& model) {
+  for (const auto& item : o.calibrations) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw InputError("--calibration " + item + ": expected MODEL=FILE");
+    if (item.substr(0, eq) == model) return item.substr(eq + 1);
+  }
+  return "";
+}
+
+void print_summary(const calibrate::VerifySummary& s) {
+  auto mm = [](double v) { return units::m_to_mm(v); };
+  std::printf("\n%s model (%s)\n", s.model.c_str(), s.calibration.c_str());
+  std::printf("  %-14s %10s %8s %10s %9s %5s %6s %6s %10s %10s\n", "point", "DEM mm/s", "spread", "model",
+              "error", "goal", "states", "agree", "DEM s", "model ms");
+  for (const auto& r : s.rows)
+    std::printf("  %-14s %+10.3f %8.3f %+10.3f %+9.3f %5s %3d>%-2d %6s %10.1f %10.2f\n", r.id.c_str(), mm(r.dem_m_s),
+                mm(r.dem_spread_m_s), mm(r.model_m_s), mm(r.error_m_s), r.within_goal ? "yes" : "no",
+                state_number(r.dem_state), state_number(r.model_state), r.state_ok ? "yes" : "NO", r.dem_time_s,
+                1e3 * r.model_time_s);
+  std::printf("  summary: median |error| %.3f mm/s, worst %.3f mm/s, within goal %.0f %%, states agree %.0f %%, "
+              "model %.2f ms per point, DEM/model time %.3g\n",
+              mm(s.median_abs_error_m_s), mm(s.worst_abs_error_m_s), 100 * s.within_goal_rate,
+              100 * s.state_agreement_rate, 1e3 * s.median_model_time_s, s.median_time_ratio);
+}
+
+void run(const VerifyOptionsCli& o) {
+  if (o.data.empty()) throw InputError("--data: give at least one dataset");
+  std::vector<const Model*> models;
+  for (const auto& name : o.models.empty() ? model_names() : o.models) models.push_back(&find_model(name));
+  std::vector<calibrate::DataPoint> points;
+  for (const auto& path : o.data)
+    for (auto& p : calibrate::held_out_points(calibrate::read_dataset(path), o.all)) points.push_back(std::move(p));
+  if (points.empty())
+    throw InputError("--data: no held-out DEM point with a v_c (role \"verify\"); --all verifies on every DEM point");
+  // Every calibration is read before any work or output.
+  std::vector<std::pair<ParameterValues, std::string>> params;
+  for (const Model* m : models) {
+    const std::string file = calibration_for(o, m->name());
+    if (!file.empty()) {
+      const auto c = calibrate::read_calibration(file, *m);
+      params.push_back({c.parameters, c.path});
+    } else if (const auto c = calibrate::shipped_calibration(*m)) {
+      params.push_back({c->parameters, c->path});
+    } else {
+      params.push_back({resolve_parameters(*m, {}), "model defaults, no shipped calibration"});
+    }
+  }
+  if (!o.plot_prefix.empty()) {
+    require_gnuplot();
+    require_writable_output("--plot", o.plot_prefix + ".png");
+  }
+  if (!o.json_path.empty()) require_writable_output("--json", o.json_path);
+
+  std::printf("vibcon verify: %zu held-out DEM points; goal |error| <= max(20 %%, 0.5 mm/s)\n", points.size());
+  std::vector<calibrate::VerifySummary> summaries;
+  for (size_t k = 0; k < models.size(); ++k) {
+    summaries.push_back(calibrate::verify_model(*models[k], params[k].first, params[k].second, points, PredictOptions{}));
+    print_summary(summaries.back());
+  }
+  if (!o.json_path.empty()) {
+    nlohmann::json j = {{"points", points.size()}, {"models", nlohmann::json::array()}};
+    for (const auto& s : summaries) {
+      nlohmann::json rows = nlohmann::json::array();
+      for (const auto& r : s.rows)
+        rows.push_back({{"id", r.id}, {"dem_v_c_mm_s", units::m_to_mm(r.dem_m_s)}, {"dem_spread_mm_s", units::m_to_mm(r.dem_spread_m_s)},
+                        {"model_v_c_mm_s", units::m_to_mm(r.model_m_s)}, {"error_mm_s", units::m_to_mm(r.error_m_s)},
+                        {"within_goal", r.within_goal}, {"dem_state", state_number(r.dem_state)},
+                        {"model_state", state_number(r.model_state)}, {"dem_time_s", r.dem_time_s}, {"model_time_s", r.model_time_s}});
+      j["models"].push_back({{"model", s.model}, {"calibration", s.calibration}, {"rows", rows},
+                             {"median_abs_error_mm_s", units::m_to_mm(s.median_abs_error_m_s)},
+                             {"worst_abs_error_mm_s", units::m_to_mm(s.worst_abs_error_m_s)},
+                             {"within_goal_rate", s.within_goal_rate}, {"state_agreement_rate", s.state_agreement_rate},
+                             {"median_model_time_s", s.median_model_time_s}, {"median_dem_to_model_time_ratio", s.median_time_ratio}});
+    }
+    j["provenance"] = provenance(points.front().scenario, 0);
+    write_file_atomically(o.json_path, j.dump(2) + "\n");
+  }
+  if (!o.plot_prefix.empty()) {
+    const std::string data_path = o.plot_prefix + ".dat";
+    std::ostringstream dat, body;
+    double lo = 0.0, hi = 0.0;
+    for (const auto& s : summaries) {
+      dat << "# " << s.model << "\n";
+      for (const auto& r : s.rows) {
+        dat << units::m_to_mm(r.dem_m_s) << ' ' << units::m_to_mm(r.model_m_s) << ' ' << units::m_to_mm(r.dem_spread_m_s) << "\n";
+        lo = std::min({lo, units::m_to_mm(r.dem_m_s), units::m_to_mm(r.model_m_s)});
+        hi = std::max({hi, units::m_to_mm(r.dem_m_s), units::m_to_mm(r.model_m_s)});
+      }
+      dat << "\n\n";
+    }
+    write_file_atomically(data_path, dat.str());
+    const double pad = 0.05 * (hi - lo + 1.0);
+    body << "set title 'model v_c against held-out DEM v_c'\nset xlabel 'DEM v_c [mm/s]'\nset ylabel 'model v_c [mm/s]'\n"
+         << "set key top left\nset grid\nset xrange [" << lo - pad << ":" << hi + pad << "]\nset yrange [" << lo - pad
+         << ":" << hi + pad << "]\nplot x title 'parity' lc rgb 'gray' dt 2";
+    for (size_t k = 0; k < summaries.size(); ++k)
+      body << ", '" << data_path << "' index " << k << " using 1:2:3 with xerrorbars pt 7 title '" << summaries[k].model << "'";
+    const PlotFiles f = render_plot(o.plot_prefix, body.str());
+    std::printf("\nparity plot: %s, %s (data %s)\n", f.png.c_str(), f.svg.c_str(), data_path.c_str());
+  }
+}
+
+}  // namespace
+
+void register_verify_command(CLI::App& app) {
+  auto o = std::make_shared<VerifyOptionsCli>();
+  CLI::App* cmd = app.add_subcommand("verify", "Calibrated models against held-out DEM points: error table, state agreement, parity plot");
+  cmd->add_option("-d,--data", o->data, "Dataset JSON with DEM points of role \"verify\" (repeatable)")->required();
+  cmd->add_option("-m,--models", o->models, "Models to verify (comma list; default all)")->delimiter(',');
+  cmd->add_option("--calibration", o->calibrations, "MODEL=FILE: this calibration instead of the shipped one (repeatable)");
+  cmd->add_option("--plot", o->plot_prefix, "Parity plot: writes PREFIX.png and PREFIX.svg");
+  cmd->add_option("--json", o->json_path, "Write the tables and summaries as JSON");
+  cmd->add_flag("--all", o->all, "Verify on every DEM point, not only the held-out ones");
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace vibcon::cli
