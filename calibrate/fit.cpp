@@ -45,7 +45,8 @@ constexpr double failed_residual = 1e3;
 
 struct Evaluator {
   const FitProblem* problem;
-  int threads;
+  const FitSettings* settings;
+  int done_before;  // evaluations of the earlier starts, for progress
   int evaluations = 0;
   int failed = 0;
   std::exception_ptr failure;  // input errors end the fit at the boundary below
@@ -57,7 +58,7 @@ struct Evaluator {
     double c = 0.0;
     try {
       const auto preds = predict_points(*problem->model, problem->space.values(u), problem->points,
-                                        problem->predict, threads);
+                                        problem->predict, settings->threads);
       for (double r : residuals(problem->points, preds, problem->objective)) c += r * r;
       if (!std::isfinite(c)) throw std::runtime_error("non-finite residual");
     } catch (const InputError&) {
@@ -70,6 +71,10 @@ struct Evaluator {
       best_cost = c;
       best_u = u;
     }
+    if (settings->on_evaluation)
+      settings->on_evaluation(done_before + evaluations,
+                              settings->starts * (1 + settings->global_evaluations + settings->local_evaluations),
+                              best_cost);
     return c;
   }
 };
@@ -135,7 +140,7 @@ FitResult fit(const FitProblem& problem, const FitSettings& settings) {
     if (k > 0)
       for (double& x : x0) x = uniform(rng);
     nlopt::srand(settings.seed + static_cast<std::uint64_t>(k));
-    Evaluator e{&problem, settings.threads};
+    Evaluator e{&problem, &settings, result.evaluations};
     e.cost(x0);
     run_stage(global_algorithm(settings.global_algorithm), e, x0, settings.global_evaluations,
               settings.relative_x_tolerance);

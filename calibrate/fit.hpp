@@ -6,6 +6,7 @@
 // global.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct FitSettings {
   double relative_x_tolerance = 1e-4;
   std::uint64_t seed = 1;
   int threads = 2;
+  // Called after every evaluation with (evaluations so far, of at most this many, best cost).
+  std::function<void(int, int, double)> on_evaluation;
 };
 
 void validate(const FitSettings& s);

@@ -9,6 +9,7 @@
 #include "calibrate/text_hash.hpp"
 #include "cli/commands.hpp"
 #include "core/input_error.hpp"
+#include "core/progress.hpp"
 #include "core/text_file.hpp"
 #include "core/units.hpp"
 #include "models/registry.hpp"
@@ -131,7 +132,14 @@ void run(CalibrateOptionsCli& o) {
   const std::string output = o.output.empty() ? calibrate::shipped_calibration_path(model.name()) : o.output;
   require_writable_output("--output", output);
 
+  Progress progress(o.fit.starts * (1.0 + o.fit.global_evaluations + o.fit.local_evaluations), "evaluations", o.quiet);
+  o.fit.on_evaluation = [&](int done, int, double best) {
+    char detail[64];
+    std::snprintf(detail, sizeof detail, "best cost %.4g", best);
+    progress.update(done, detail);
+  };
   const calibrate::FitResult r = calibrate::fit(p, o.fit);
+  progress.finish();
   const calibrate::FitReport rep = calibrate::analyse_fit(p, r, o.fit);
   const calibrate::CalibrationContext ctx{&d, left_out, o.fit};
   write_file_atomically(output, calibrate::calibration_to_json(p, r, rep, ctx).dump(2) + "\n");

@@ -3,7 +3,10 @@ add_test(NAME cli_bad_input_exits_2_and_writes_nothing
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:vibcon>)
 add_test(NAME cli_predict_and_sweep_outputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh $<TARGET_FILE:vibcon>)
+add_test(NAME cli_calibrate_bad_input_exits_2_and_writes_nothing
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_bad_input.sh $<TARGET_FILE:vibcon>)
 set_tests_properties(cli_bad_input_exits_2_and_writes_nothing cli_predict_and_sweep_outputs
+  cli_calibrate_bad_input_exits_2_and_writes_nothing
   PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_test(NAME cli_install_finds_its_data
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR})

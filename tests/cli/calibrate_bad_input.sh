@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Bad input to campaign, calibrate and verify: one error line naming the problem, exit code 2,
+# no file written. Usage: calibrate_bad_input.sh <vibcon executable>
+set -u
+vibcon=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passed=0
+
+cat > "$work/missing.json" <<'JSON'
+{"format": "vibcon-dataset", "version": 1, "points": [
+  {"id": "a", "source": "dem", "overrides": {"amplitude_mm": 0.4}, "v_c_mm_s": 5.0}]}
+JSON
+cat > "$work/good.json" <<'JSON'
+{"format": "vibcon-dataset", "version": 1, "points": [
+  {"id": "a", "source": "dem", "overrides": {"amplitude_mm": 0.4}, "v_c_mm_s": 3.0, "v_c_spread_mm_s": 0.3}]}
+JSON
+printf '{"format": "vibcon-calibration", "version": 1, "model": "single-body", "parameters": {}}' > "$work/wrong-model.json"
+printf 'name = "empty"\n[dem]\nduration_s = 0.1\n' > "$work/empty.toml"
+
+expect_rejected() {
+  local name=$1 pattern=$2
+  shift 2
+  local out="$work/out"
+  rm -rf "$out" && mkdir "$out"
+  local err
+  err=$(cd "$out" && "$vibcon" "$@" 2>&1 >/dev/null </dev/null)
+  local rc=$?
+  local files
+  files=$(ls -A "$out")
+  if [ "$rc" -ne 2 ] || [ -n "$files" ] || ! grep -q -- "$pattern" <<<"$err"; then
+    echo "FAIL: $name: rc=$rc files=[$files] message=[$err]"
+    failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+
+expect_rejected "dataset missing its spread" "v_c_spread_mm_s: missing" \
+  calibrate -m layered -d "$work/missing.json" -o "$work/out/cal.json"
+expect_rejected "only a whole-number parameter named" "cannot be fitted" \
+  calibrate -m layered -d "$work/good.json" --free layers -o "$work/out/cal.json"
+expect_rejected "every parameter fixed" "no free parameter" \
+  calibrate -m single-body -d "$work/good.json" --fix friction_factor=1 --fix restitution=0 -o "$work/out/cal.json"
+expect_rejected "bounds excluding the default" "must hold the default" \
+  calibrate -m layered -d "$work/good.json" --free bulk_friction --bounds bulk_friction=1:2 -o "$work/out/cal.json"
+expect_rejected "unknown model" "must be one of" \
+  calibrate -m no-such -d "$work/good.json" -o "$work/out/cal.json"
+expect_rejected "empty design" "the design is empty" \
+  campaign "$work/empty.toml" --cache "$work/out/cache" -o "$work/out/d.json"
+expect_rejected "calibration of another model" "not \"layered\"" \
+  verify -d "$work/good.json" --all -m layered --calibration "layered=$work/wrong-model.json" --json "$work/out/v.json"
+
+echo "$passed passed, $failures failed"
+[ "$failures" -eq 0 ]
