@@ -72,7 +72,7 @@ std::vector<double> residuals(const std::vector<DataPoint>& points,
     } else {
       double d = std::numeric_limits<double>::infinity();
       for (FlowState st : p.allowed_states) d = std::min(d, distance_to_state(v, st));
-      r.push_back(std::sqrt(w * s.state_penalty) * (1.0 + d / s.state_velocity_scale_m_s));
+      r.push_back(std::sqrt(w * s.state_penalty * (1.0 + d / s.state_velocity_scale_m_s)));
     }
   }
   return r;

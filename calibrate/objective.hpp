@@ -6,10 +6,12 @@
 //    floor stands for what no reduced model resolves (it keeps zero-spread points finite);
 //  - a state residual when a state (or a set of allowed states) was observed: 0 when the model's
 //    state is allowed, else
-//      r = sqrt(w P) (1 + d / v_scale),
+//      r = sqrt(w P (1 + d / v_scale)),
 //    d being how far the model's v_c lies from the nearest allowed state's band (core's
 //    stationary threshold splits the bands). A wrong state costs at least P, as much as a
-//    sqrt(P)-sigma velocity miss, and more the deeper it is, which gives the search a slope.
+//    sqrt(P)-sigma velocity miss, and more the deeper it is, which gives the search a slope;
+//    the cost grows only linearly with d, so where v_c was measured too the velocity residual
+//    (quadratic in the miss) stays the main term.
 // w is the point's weight times its source's weight (DEM or experiment).
 #pragma once
 #include <vector>

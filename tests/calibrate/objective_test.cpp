@@ -41,9 +41,9 @@ TEST_CASE("state penalty: zero when allowed, at least sqrt(P), deeper misses cos
   CHECK(residuals({p}, {at_velocity(2e-3)}, s)[0] == 0.0);
   const double at_edge = residuals({p}, {at_velocity(0.0)}, s)[0];
   const double deep = residuals({p}, {at_velocity(-3e-3)}, s)[0];
-  CHECK(at_edge == Approx(3.0 * (1.0 + stationary_velocity_m_s / s.state_velocity_scale_m_s)));
+  CHECK(at_edge == Approx(3.0 * std::sqrt(1.0 + stationary_velocity_m_s / s.state_velocity_scale_m_s)));
   CHECK(deep > at_edge);
-  CHECK(deep == Approx(3.0 * (1.0 + (3e-3 + stationary_velocity_m_s) / 1e-3)));
+  CHECK(deep == Approx(3.0 * std::sqrt(1.0 + (3e-3 + stationary_velocity_m_s) / 1e-3)));
 }
 
 TEST_CASE("a set of allowed states (a threshold seen from one side) accepts each of them", "[calibrate][objective]") {
