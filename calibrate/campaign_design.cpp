@@ -92,7 +92,9 @@ std::string point_id(const std::string& group, size_t i, size_t n) {
 
 }  // namespace
 
-CampaignDesign read_campaign(const std::string& path) {
+namespace {
+
+CampaignDesign read_campaign_checked(const std::string& path) {
   const toml::value root = parse_toml_file(path);
   CampaignDesign c;
   c.path = path;
@@ -177,6 +179,17 @@ CampaignDesign read_campaign(const std::string& path) {
   check.output_dir = "(per run)";
   dem::validate(check);
   return c;
+}
+
+}  // namespace
+
+CampaignDesign read_campaign(const std::string& path) {
+  try {
+    return read_campaign_checked(path);
+  } catch (const toml::exception& e) {
+    // A value of the wrong type (a string where a number belongs, ...): toml11 names the line.
+    throw InputError(path + ": " + e.what());
+  }
 }
 
 }  // namespace vibcon::calibrate
