@@ -9,6 +9,7 @@ void register_predict_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
 void register_optimize_command(CLI::App& app);
 void register_compare_command(CLI::App& app);
+void register_models_command(CLI::App& app);
 void register_dem_command(CLI::App& app);
 void register_campaign_command(CLI::App& app);
 void register_calibrate_command(CLI::App& app);

@@ -50,18 +50,6 @@ struct OptimizeOptionsCli {
   bool json = false;
 };
 
-double parse_number(const std::string& what, const std::string& text) {
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(v))
-    throw InputError(what + " = " + text + ": must be a finite number");
-  return v;
-}
 
 std::vector<double> parse_gravities(const std::string& text) {
   std::vector<double> out;
@@ -70,7 +58,7 @@ std::vector<double> parse_gravities(const std::string& text) {
     if (item == "earth" || item == "moon" || item == "mars")
       out.push_back(environment_for_planet(item).gravity_m_s2);
     else
-      out.push_back(parse_number("--robust-gravities", item));
+      out.push_back(parse_finite_number("--robust-gravities", item));
   }
   return out;
 }
@@ -116,13 +104,7 @@ void read_design_file(const std::string& path, DesignProblem& p, SearchSettings&
   k.require_conveying = c.boolean("require_conveying", k.require_conveying);
   c.reject_unknown_keys();
   TomlTable r = top.table("robust");
-  if (r.has("gravities_m_s2")) {
-    const toml::value root = parse_toml_file(path);
-    for (const auto& g : toml::find<std::vector<toml::value>>(root, "robust", "gravities_m_s2"))
-      p.robust_gravities_m_s2.push_back(g.is_integer() ? static_cast<double>(g.as_integer())
-                                                        : g.as_floating());
-    r.optional_number("gravities_m_s2");  // marks the key as known (read above as a list)
-  }
+  if (r.has("gravities_m_s2")) p.robust_gravities_m_s2 = r.numbers("gravities_m_s2");
   p.fin_height_tolerance_mm = r.number("fin_height_tolerance_mm", p.fin_height_tolerance_mm);
   r.reject_unknown_keys();
   TomlTable s = top.table("search");
@@ -142,8 +124,8 @@ void apply_flags(const OptimizeOptionsCli& o, DesignProblem& p, SearchSettings& 
     const std::string name = item.substr(0, eq);
     if (!is_design_variable(name)) throw InputError("--free " + item + ": unknown variable " + name);
     DesignVariable& v = variable(p.variables, name);
-    v.lower = parse_number("--free " + name + " lower", item.substr(eq + 1, colon - eq - 1));
-    v.upper = parse_number("--free " + name + " upper", item.substr(colon + 1));
+    v.lower = parse_finite_number("--free " + name + " lower", item.substr(eq + 1, colon - eq - 1));
+    v.upper = parse_finite_number("--free " + name + " upper", item.substr(colon + 1));
     v.fixed.reset();
   }
   for (const auto& item : o.fix) {
@@ -152,7 +134,7 @@ void apply_flags(const OptimizeOptionsCli& o, DesignProblem& p, SearchSettings& 
     const std::string name = item.substr(0, eq);
     if (!is_design_variable(name)) throw InputError("--fix " + item + ": unknown variable " + name);
     DesignVariable& v = variable(p.variables, name);
-    v.fixed = parse_number("--fix " + name, item.substr(eq + 1));
+    v.fixed = parse_finite_number("--fix " + name, item.substr(eq + 1));
     bool had_bounds = v.lower < v.upper;
     if (!had_bounds) v.lower = v.upper = *v.fixed;
   }
@@ -163,8 +145,8 @@ void apply_flags(const OptimizeOptionsCli& o, DesignProblem& p, SearchSettings& 
   if (o.band_hz) {
     const auto colon = o.band_hz->find(':');
     if (colon == std::string::npos) throw InputError("--band-hz " + *o.band_hz + ": expected LOW:HIGH");
-    k.min_frequency_hz = parse_number("--band-hz low", o.band_hz->substr(0, colon));
-    k.max_frequency_hz = parse_number("--band-hz high", o.band_hz->substr(colon + 1));
+    k.min_frequency_hz = parse_finite_number("--band-hz low", o.band_hz->substr(0, colon));
+    k.max_frequency_hz = parse_finite_number("--band-hz high", o.band_hz->substr(colon + 1));
   }
   if (o.min_incline_deg) k.min_incline_deg = *o.min_incline_deg;
   if (o.min_fin_height_particles) k.min_fin_height_particles = *o.min_fin_height_particles;
