@@ -65,7 +65,7 @@ void run(const CampaignOptionsCli& o) {
 void register_campaign_command(CLI::App& app) {
   auto o = std::make_shared<CampaignOptionsCli>();
   CLI::App* cmd = app.add_subcommand("campaign", "Run the embedded DEM over a design of experiments (cached, resumable) and write the dataset");
-  cmd->add_option("campaign", o->campaign_path, "Campaign file (TOML; see calibrate/README.md)")->required();
+  cmd->add_option("campaign", o->campaign_path, "Campaign file (TOML; see the README, Calibration and verification)")->required();
   cmd->add_option("--cache", o->cache_dir, "Run cache folder: one subfolder per run, named by its hash")->required();
   cmd->add_option("-o,--output", o->output, "Dataset JSON to write")->required();
   cmd->add_flag("--retry-failed", o->retry_failed, "Run again the points that failed before");
