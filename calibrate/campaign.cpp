@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "calibrate/text_hash.hpp"
+#include "core/text_hash.hpp"
 #include "core/input_error.hpp"
 #include "core/provenance.hpp"
 #include "core/scenario_io.hpp"
@@ -41,7 +41,7 @@ std::string cache_key(const CampaignDesign& design, const CampaignPoint& point) 
                               {"output_interval_s", o.output_interval_s},
                               {"seed", o.seed},
                               {"engine_version", vibcon_version()}};
-  return text_hash(key.dump());
+  return text_hash_hex(key.dump());
 }
 
 DataPoint point_from_result(const CampaignPoint& p, const nlohmann::json& r) {

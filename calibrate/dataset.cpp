@@ -6,7 +6,7 @@
 #include <set>
 
 #include "calibrate/point_overrides.hpp"
-#include "calibrate/text_hash.hpp"
+#include "core/text_hash.hpp"
 #include "core/data_paths.hpp"
 #include "core/input_error.hpp"
 #include "core/scenario_io.hpp"
@@ -183,7 +183,7 @@ Dataset parse_dataset(const nlohmann::json& j, const std::string& origin) {
   if (j.contains("provenance")) d.provenance = j.at("provenance");
   nlohmann::json content = j;
   content.erase("provenance");
-  d.hash = text_hash(content.dump());
+  d.hash = text_hash_hex(content.dump());
   return d;
 }
 

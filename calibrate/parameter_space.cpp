@@ -54,17 +54,6 @@ std::pair<std::string, std::string> split(const std::string& item, char sep, con
   return {item.substr(0, at), item.substr(at + 1)};
 }
 
-double parse_number(const std::string& text, const std::string& what) {
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v)) throw InputError(what + " = " + text + ": must be a finite number");
-  return v;
-}
 
 }  // namespace
 
@@ -82,7 +71,7 @@ ParameterSpace make_parameter_space(const Model& model, const std::vector<std::s
   for (const auto& item : fixed) {
     const auto [name, text] = split(item, '=', "--fix", "NAME=VALUE");
     const FreeParameter& p = declared(params, model, name, "--fix");
-    const double v = parse_number(text, "--fix " + name);
+    const double v = parse_finite_number("--fix " + name, text);
     require_in_closed("--fix " + name, v, p.lower, p.upper);
     space.fixed[name] = v;
     names.erase(std::remove(names.begin(), names.end(), name), names.end());
@@ -107,8 +96,8 @@ ParameterSpace make_parameter_space(const Model& model, const std::vector<std::s
     auto it = std::find_if(space.free.begin(), space.free.end(), [&](const FreeSpec& f) { return f.name == name; });
     if (it == space.free.end()) throw InputError("--bounds " + name + ": not a free parameter of this fit");
     const FreeParameter& p = declared(params, model, name, "--bounds");
-    const double lo = parse_number(lo_text, "--bounds " + name + " lower");
-    const double hi = parse_number(hi_text, "--bounds " + name + " upper");
+    const double lo = parse_finite_number("--bounds " + name + " lower", lo_text);
+    const double hi = parse_finite_number("--bounds " + name + " upper", hi_text);
     std::ostringstream why;
     why << "the model allows [" << p.lower << ", " << p.upper << "] and the bounds must hold the default "
         << p.default_value;

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "calibrate/calibration_file.hpp"
-#include "calibrate/text_hash.hpp"
+#include "core/text_hash.hpp"
 #include "cli/commands.hpp"
 #include "core/input_error.hpp"
 #include "core/progress.hpp"
@@ -57,7 +57,7 @@ calibrate::Dataset merge(const std::vector<std::string>& paths, std::vector<std:
     }
     for (const auto& f : d.failed) left_out.push_back(d.name + "/" + f.id + ": DEM run failed: " + f.message);
   }
-  all.hash = paths.size() == 1 ? hashes : calibrate::text_hash(hashes);
+  all.hash = paths.size() == 1 ? hashes : text_hash_hex(hashes);
   return all;
 }
 
