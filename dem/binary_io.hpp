@@ -52,7 +52,8 @@ class ByteReader {
     if (n > (bytes_.size() - pos_) / std::max<std::size_t>(sizeof(T), 1)) fail();
     std::vector<T> v(n);
     need(n * sizeof(T));
-    std::memcpy(v.data(), bytes_.data() + pos_, n * sizeof(T));
+    // An empty vector's data() may be null, and memcpy must never see a null pointer.
+    if (n > 0) std::memcpy(v.data(), bytes_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
     return v;
   }

@@ -60,7 +60,7 @@ TEST_CASE("recovery: synthetic layered-model data are fitted back within the rep
   CHECK(rep.r_squared > 0.9);
 }
 
-TEST_CASE("a point with a huge spread barely moves the fit; the same point with a small one does",
+TEST_CASE("a point with a huge spread barely moves the fit but the same point with a small one does",
           "[calibrate][fit]") {
   const Model& m = find_model("layered");
   const auto truth = resolve_parameters(m, {{"bulk_friction", 0.4}});

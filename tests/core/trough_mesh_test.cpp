@@ -64,7 +64,7 @@ TEST_CASE("the closed trough (cover, closed ends) is a watertight, consistently 
   CHECK(open_edges(all_of(trough_mesh(t, 0.0))).empty());
 }
 
-TEST_CASE("without a cover the rim is the top; with the discharge open also the +x end", "[core][mesh]") {
+TEST_CASE("without a cover the rim is the top and with the discharge open also the +x end", "[core][mesh]") {
   Trough t = paper_trough();
   const double top = 5e-3;
   const auto rim = open_edges(all_of(trough_mesh(t, top)));
@@ -110,7 +110,7 @@ TEST_CASE("the floor mesh lies on z(x) of the FinProfile, also after the STL rou
   CHECK(worst_read <= 1e-18);
 }
 
-TEST_CASE("every normal points into the trough; floor normals are the FinProfile face normals", "[core][mesh]") {
+TEST_CASE("every normal points into the trough and floor normals are the FinProfile face normals", "[core][mesh]") {
   Trough t = paper_trough();
   t.cover_height_m = 2e-3;
   const TroughMesh m = trough_mesh(t, 0.0);

@@ -44,7 +44,7 @@ TEST_CASE("the finned floor's deepest contact is core's exact nearest point") {
   CHECK(checked > 500);
 }
 
-TEST_CASE("a sphere in a valley touches both faces; one over a tip gets a radial normal") {
+TEST_CASE("a sphere in a valley touches both faces and one over a tip gets a radial normal") {
   const Scenario s = paper_scenario();
   const TroughWalls walls(s, true);
   // The valley of period 0 is at x = 0.2 mm; the faces meet at 90 degrees (tan a tan b = 1),
