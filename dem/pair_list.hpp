@@ -3,6 +3,7 @@
 // closer than r_i + r_j + skin once (i < j, each row sorted by j: the canonical contact order)
 // and carries the tangential history of every live contact over by particle id.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +18,11 @@ struct PeriodicBox {
   bool periodic_x = false, periodic_y = false;
   double lo_x = 0.0, length_x = 0.0;
   double lo_y = 0.0, length_y = 0.0;
+  // Minimum-image separation across the periodic directions.
+  void nearest_image(double& dx, double& dy) const {
+    if (periodic_x) dx -= length_x * std::round(dx / length_x);
+    if (periodic_y) dy -= length_y * std::round(dy / length_y);
+  }
 };
 
 class PairList {

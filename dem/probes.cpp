@@ -107,8 +107,7 @@ Sample Probes::sample(const DemSystem& sys) const {
       const std::int32_t j = pl.partner[c];
       double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
       const double dz = p.z[i] - p.z[j];
-      if (box.periodic_x) dx -= box.length_x * std::round(dx / box.length_x);
-      if (box.periodic_y) dy -= box.length_y * std::round(dy / box.length_y);
+      box.nearest_image(dx, dy);
       const double rs = p.radius[i] + p.radius[j];
       contacts += dx * dx + dy * dy + dz * dz < rs * rs;
     }

@@ -54,8 +54,7 @@ void write_contacts_vtk(const std::filesystem::path& path, const DemSystem& sys)
       const std::int32_t j = pl.partner[c];
       double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
       const double dz = p.z[i] - p.z[j];
-      if (box.periodic_x) dx -= box.length_x * std::round(dx / box.length_x);
-      if (box.periodic_y) dy -= box.length_y * std::round(dy / box.length_y);
+      box.nearest_image(dx, dy);
       const double rs = p.radius[i] + p.radius[j];
       const double delta = rs - std::sqrt(dx * dx + dy * dy + dz * dz);
       if (delta <= 0.0) continue;
@@ -67,12 +66,10 @@ void write_contacts_vtk(const std::filesystem::path& path, const DemSystem& sys)
   auto& out = f.stream();
   header(out, "vibcon DEM contact network (lines between centres, elastic normal force in N)");
   // Two points per line, so a contact across the periodic boundary stays short.
-  const double lx = sys.box().length_x, ly = sys.box().length_y;
   out << "POINTS " << 2 * lines.size() << " double\n";
   for (auto [i, j] : lines) {
     double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-    if (sys.box().periodic_x) dx -= lx * std::round(dx / lx);
-    if (sys.box().periodic_y) dy -= ly * std::round(dy / ly);
+    sys.box().nearest_image(dx, dy);
     out << p.x[i] << ' ' << p.y[i] << ' ' << p.z[i] << '\n'
         << p.x[i] + dx << ' ' << p.y[i] + dy << ' ' << p.z[j] << '\n';
   }
