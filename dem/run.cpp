@@ -302,6 +302,7 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
       {"scenario", scenario_to_json(s)},
       {"provenance", provenance(s, o.seed)},
   };
+  result["provenance"]["engine"] = "embedded";  // LIGGGHTS' results say "liggghts" (dem/liggghts/reader.cpp)
   if (std::isfinite(state.repose_deg)) result["repose_angle_deg"] = state.repose_deg;
   write_file_atomically(dir / result_file, result.dump(2) + "\n");
   return result;

@@ -7,6 +7,7 @@
 
 #include "core/input_error.hpp"
 #include "core/scenario_io.hpp"
+#include "core/text_hash.hpp"
 #include "core/text_file.hpp"
 #include "core/trough_mesh.hpp"
 #include "core/units.hpp"
@@ -29,7 +30,6 @@ void refuse_unsupported(const DemSettings& d, const RunOptions& o) {
     throw InputError("--rolling-model " + std::string(rolling_model_name(d.rolling_model)) +
                      ": LIGGGHTS' constant-torque model (cdt) acts on the relative spin; use relative_spin");
   if (o.resume) throw InputError("--resume: not available with --engine liggghts (rerun the case)");
-  if (!o.settled_path.empty()) throw InputError("--settled: not available with --engine liggghts (the deck settles its own heap)");
   if (o.vtk_interval_s > 0.0)
     throw InputError("--vtk-interval-s: not available with --engine liggghts (the particle dumps are in post/)");
 }
@@ -69,6 +69,7 @@ CasePlan plan_case(const Scenario& s, const DemSettings& d, const RunOptions& o)
 
   // Time step: the embedded engine's rule, then shortened to whole samples per period.
   const double dt0 = checked_time_step(s, d, std::max(p.hopper_top_m, tips));
+  p.settle_time_step_s = dt0;
   const double period = s.drive.period_s();
   const std::int64_t samples_per_period = std::max<std::int64_t>(1, std::llround(period / o.output_interval_s));
   p.steps_per_sample = static_cast<std::int64_t>(std::ceil(period / (samples_per_period * dt0)));
@@ -85,7 +86,7 @@ CasePlan plan_case(const Scenario& s, const DemSettings& d, const RunOptions& o)
 
   // A chunk never outlasts the settling limit, so a short limit (a benchmark) stays short.
   const double chunk_s = std::min(d.settle_hold_time_s, d.settle_max_time_s);
-  p.settle_chunk_steps = std::max<std::int64_t>(1, std::llround(chunk_s / p.time_step_s));
+  p.settle_chunk_steps = std::max<std::int64_t>(1, std::llround(chunk_s / p.settle_time_step_s));
   p.settle_max_chunks = std::max(1, static_cast<int>(std::ceil(d.settle_max_time_s / chunk_s - 1e-9)));
   p.particle_mass_kg = s.material.particle_density_kg_m3 * std::numbers::pi / 6.0 * d_mean * d_mean * d_mean;
   p.settle_kinetic_energy_limit_j = d.settle_ke_ratio * p.particle_mass_kg * s.gravity() * d_mean * p.particles;
@@ -94,6 +95,7 @@ CasePlan plan_case(const Scenario& s, const DemSettings& d, const RunOptions& o)
 
 nlohmann::json plan_to_json(const CasePlan& p) {
   return {{"time_step_s", p.time_step_s},
+          {"settle_time_step_s", p.settle_time_step_s},
           {"steps_per_sample", p.steps_per_sample},
           {"steps_per_period", p.steps_per_period},
           {"vibration_steps", p.vibration_steps},
@@ -115,6 +117,8 @@ CasePlan plan_from_json(const nlohmann::json& j) {
   try {
     CasePlan p;
     p.time_step_s = j.at("time_step_s").get<double>();
+    // Cases written before the settling had its own step settled at the vibration step.
+    p.settle_time_step_s = j.value("settle_time_step_s", p.time_step_s);
     p.steps_per_sample = j.at("steps_per_sample").get<std::int64_t>();
     p.steps_per_period = j.at("steps_per_period").get<std::int64_t>();
     p.vibration_steps = j.at("vibration_steps").get<std::int64_t>();
@@ -136,16 +140,51 @@ CasePlan plan_from_json(const nlohmann::json& j) {
   }
 }
 
+SettledState read_settled_state(const fs::path& folder) {
+  const fs::path info = folder / settled_info_file;
+  if (!fs::exists(folder / settled_restart_file) || !fs::exists(info))
+    throw InputError("--settled " + folder.string() + ": not a LIGGGHTS settled state (it needs " + settled_restart_file +
+                     " and " + settled_info_file + ": the settled/ folder of a LIGGGHTS case that ran to the end)");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(read_text_file(info.string()));
+    SettledState st;
+    st.preparation_hash = j.at("preparation_hash").get<std::string>();
+    st.settle_time_s = j.at("settle_time_s").get<double>();
+    st.settle_ke_ratio = j.at("settle_ke_ratio").get<double>();
+    st.liggghts_version = j.value("liggghts_version", "");
+    return st;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("--settled " + folder.string() + ": " + settled_info_file + " is malformed: " + e.what());
+  }
+}
+
+std::string liggghts_preparation_hash(const Scenario& s, const DemSettings& d, std::uint64_t seed) {
+  return text_hash_hex("liggghts " + preparation_hash(s, d, seed));
+}
+
 CasePlan write_case(const Scenario& s, const DemSettings& d, const RunOptions& o) {
   const CasePlan p = plan_case(s, d, o);
   const fs::path dir(o.output_dir);
   if (fs::exists(dir / deck_file) || fs::exists(dir / case_file))
     throw InputError("--output-dir " + o.output_dir + " already holds a LIGGGHTS case: give another directory");
+  const std::string prep = liggghts_preparation_hash(s, d, o.seed);
+  const bool from_settled = !o.settled_path.empty();
+  nlohmann::json settled_from = nullptr;
+  if (from_settled) {
+    const SettledState st = read_settled_state(o.settled_path);
+    if (st.preparation_hash != prep)
+      throw InputError("--settled " + o.settled_path +
+                       ": settled for another bed (scenario apart from the drive, DEM settings or seed)");
+    settled_from = {{"path", o.settled_path}, {"settle_time_s", st.settle_time_s},
+                    {"settle_ke_ratio", st.settle_ke_ratio}, {"liggghts_version", st.liggghts_version}};
+  }
   if (!fs::exists(dir)) require_writable_output("--output-dir", dir);
 
   const TroughMesh mesh = trough_mesh(s.trough, p.wall_top_m);
   fs::create_directories(dir / "meshes");
   fs::create_directories(dir / dump_folder);
+  // LIGGGHTS writes the settled heap here but does not make the folder.
+  if (!from_settled) fs::create_directories(dir / settled_folder);
   std::vector<std::string> ids;
   auto put = [&](const char* id, const std::vector<Triangle>& t) {
     if (t.empty()) return;
@@ -156,6 +195,10 @@ CasePlan write_case(const Scenario& s, const DemSettings& d, const RunOptions& o
   put("side_walls", mesh.side_walls);
   put("end_walls", mesh.end_walls);
   put("cover", mesh.cover);
+  // A copy, so that the case folder stays self-contained (to run on a cluster).
+  if (from_settled)
+    fs::copy_file(fs::path(o.settled_path) / settled_restart_file, dir / start_restart_file,
+                  fs::copy_options::overwrite_existing);
 
   write_file_atomically(dir / scenario_file, scenario_to_toml(s));
   const nlohmann::json c = {{"engine", "liggghts"},
@@ -164,9 +207,11 @@ CasePlan write_case(const Scenario& s, const DemSettings& d, const RunOptions& o
                             {"seed", o.seed},
                             {"duration_s", o.duration_s},
                             {"output_interval_s", p.time_step_s * static_cast<double>(p.steps_per_sample)},
+                            {"preparation_hash", prep},
+                            {"settled_from", settled_from},
                             {"meshes", ids}};
   write_file_atomically(dir / case_file, c.dump(2) + "\n");
-  write_file_atomically(dir / deck_file, deck_text(s, d, p, ids, o.seed));
+  write_file_atomically(dir / deck_file, deck_text(s, d, p, ids, o.seed, from_settled));
   return p;
 }
 

@@ -2,6 +2,7 @@
 // comes from the scenario (material, gravity, drive) or the case plan (step, hopper, dumps).
 #include "dem/liggghts/deck.hpp"
 
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <numbers>
@@ -44,31 +45,59 @@ const std::vector<std::string>& dump_columns() {
   return c;
 }
 
-std::string deck_preamble(const Scenario& s, const DemSettings& d, const CasePlan& p,
-                          const std::vector<std::string>& mesh_ids) {
-  const Material& m = s.material;
-  const Drive& dr = s.drive;
-  const double half_l = 0.5 * s.trough.length_m, half_w = 0.5 * s.trough.width_m;
-  const double d_max = s.bed.diameter_max_m;
-  const double margin = 2.0 * d_max;
-  const double reach_x = dr.amplitude_m() + margin;
-  const double reach_z = std::fabs(dr.normal().amplitude_ratio) * dr.amplitude_m() + margin;
-  const double g = s.gravity();
+namespace {
 
+// Everything before the box: the style of the atoms, units, the stiff-trough switch.
+std::string deck_header(const Scenario& s) {
+  const Material& m = s.material;
   std::ostringstream o;
-  o << std::setprecision(17);
   o << "# vibcon case: " << s.name << "\n"
     << "# The finned trough of the scenario in its own frame (x along the floor, +x uphill, z normal\n"
     << "# to it), gravity tilted by the incline, the trough moved by the drive. Written by vibcon;\n"
     << "# the numbers are derived in case.json.\n\n";
   o << "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
     << "communicate single vel yes\nunits si\n";
-  if (std::max(m.particle_youngs_pa(), m.wall_youngs_pa()) > liggghts_soft_limit_pa)
-    o << "hard_particles yes\n";
-  o << "\nregion domain block " << -half_l - reach_x << ' ' << half_l + reach_x << ' ' << -half_w - margin << ' '
-    << half_w + margin << ' ' << -reach_z << ' ' << p.wall_top_m + margin << " units box\n"
-    << "create_box 2 domain\n"
-    << "neighbor " << d.skin_fraction * d_max << " bin\n"
+  if (std::max(m.particle_youngs_pa(), m.wall_youngs_pa()) > liggghts_soft_limit_pa) o << "hard_particles yes\n";
+  return o.str();
+}
+
+// The simulation box: the trough with room for the drive's stroke; {lo_x, hi_x, lo_y, hi_y, lo_z, hi_z}.
+std::array<double, 6> domain_bounds(const Scenario& s, const CasePlan& p) {
+  const Drive& dr = s.drive;
+  const double half_l = 0.5 * s.trough.length_m, half_w = 0.5 * s.trough.width_m;
+  const double margin = 2.0 * s.bed.diameter_max_m;
+  const double reach_x = dr.amplitude_m() + margin;
+  const double reach_z = std::fabs(dr.normal().amplitude_ratio) * dr.amplitude_m() + margin;
+  return {-half_l - reach_x, half_l + reach_x, -half_w - margin, half_w + margin, -reach_z, p.wall_top_m + margin};
+}
+
+std::string create_box(const Scenario& s, const CasePlan& p) {
+  const auto b = domain_bounds(s, p);
+  std::ostringstream o;
+  o << std::setprecision(17) << "\nregion domain block " << b[0] << ' ' << b[1] << ' ' << b[2] << ' ' << b[3] << ' '
+    << b[4] << ' ' << b[5] << " units box\ncreate_box 2 domain\n";
+  return o.str();
+}
+
+// A restart keeps the box of the drive it was settled under; this one needs room for its own.
+// LIGGGHTS allows a new box only after a run has taken up the restart's per-atom data.
+std::string change_box(const Scenario& s, const CasePlan& p) {
+  const auto b = domain_bounds(s, p);
+  std::ostringstream o;
+  o << std::setprecision(17) << "run 0\nchange_box all x final " << b[0] << ' ' << b[1] << " y final " << b[2] << ' '
+    << b[3] << " z final " << b[4] << ' ' << b[5] << " units box\n\n";
+  return o.str();
+}
+
+// Neighbour lists, material, contact law, step, gravity, meshes and the wall contact.
+std::string deck_physics(const Scenario& s, const DemSettings& d, double time_step_s,
+                         const std::vector<std::string>& mesh_ids, const CasePlan& p) {
+  const Material& m = s.material;
+  const double d_max = s.bed.diameter_max_m;
+  const double g = s.gravity();
+  std::ostringstream o;
+  o << std::setprecision(17);
+  o << "neighbor " << d.skin_fraction * d_max << " bin\n"
     // Bins of two diameters: LIGGGHTS' default (half the cutoff) makes millions of bins over an
     // 80 mm trough, and a moving mesh then costs about 1 ms a step however few particles.
     << "neigh_modify delay 0 binsize " << 2.0 * d_max << "\n\n";
@@ -80,7 +109,7 @@ std::string deck_preamble(const Scenario& s, const DemSettings& d, const CasePla
     << "fix m4 all property/global coefficientFriction peratomtypepair " << pair_table(m.friction_pp, m.friction_pw) << "\n"
     << "fix m5 all property/global coefficientRollingFriction peratomtypepair " << pair_table(p.rolling_pp, p.rolling_pw) << "\n"
     << "pair_style gran model hertz tangential history rolling_friction cdt\npair_coeff * *\n"
-    << "timestep " << p.time_step_s << "\n"
+    << "timestep " << time_step_s << "\n"
     << "fix gravity all gravity " << g << " vector " << (g > 0 ? s.gravity_along() / g : 0.0) << " 0 "
     << (g > 0 ? s.gravity_normal() / g : -1.0) << "\n\n";
 
@@ -91,17 +120,25 @@ std::string deck_preamble(const Scenario& s, const DemSettings& d, const CasePla
     << mesh_ids.size() << " meshes";
   for (const std::string& id : mesh_ids) o << ' ' << id;
   o << "\n\n";
-
   return o.str();
 }
 
-std::string deck_text(const Scenario& s, const DemSettings& d, const CasePlan& p,
-                      const std::vector<std::string>& mesh_ids, std::uint64_t seed) {
+// Integration and what the settling test and the thermo lines print.
+std::string deck_probes(const CasePlan& p) {
+  std::ostringstream o;
+  o << "fix integrate all nve/sphere\n"
+    << "compute ke all ke\ncompute rot all erotate/sphere\ncompute contacts all contact/atom\n"
+    << "thermo_style custom step atoms c_ke c_rot\nthermo " << p.settle_chunk_steps << "\n"
+    << "thermo_modify lost ignore norm no\n\n";
+  return o.str();
+}
+
+// Pour the heap into the hopper and settle it with the drive off, then save it.
+std::string deck_heap_and_settling(const Scenario& s, const CasePlan& p, std::uint64_t seed) {
   const Material& m = s.material;
-  const Drive& dr = s.drive;
   const double g = s.gravity();
   std::ostringstream o;
-  o << std::setprecision(17) << deck_preamble(s, d, p, mesh_ids);
+  o << std::setprecision(17);
   o << "# Heap: random insertion into a cylinder above the middle of the trough.\n";
   const double r_min = 0.5 * s.bed.diameter_min_m, r_max = 0.5 * s.bed.diameter_max_m;
   const int sizes = r_max > r_min ? 5 : 1;  // a uniform size range as five equally common sizes
@@ -121,10 +158,7 @@ std::string deck_text(const Scenario& s, const DemSettings& d, const CasePlan& p
     << "fix insert all insert/pack seed " << prime_seed(seed, 2)
     << " distributiontemplate sizes insert_every once overlapcheck yes all_in yes particles_in_region " << p.particles
     << " region hopper ntry_mc 100000\n"
-    << "fix integrate all nve/sphere\n"
-    << "compute ke all ke\ncompute rot all erotate/sphere\ncompute contacts all contact/atom\n"
-    << "thermo_style custom step atoms c_ke c_rot\nthermo " << p.settle_chunk_steps << "\n"
-    << "thermo_modify lost ignore norm no\n\n";
+    << deck_probes(p);
 
   o << "# Settling, drive off: chunks of the hold time until the kinetic energy is below the limit.\n"
     << "variable kinetic equal c_ke+c_rot\n"
@@ -136,11 +170,20 @@ std::string deck_text(const Scenario& s, const DemSettings& d, const CasePlan& p
     << "variable settle_time equal step*dt\n"
     << "variable settle_ratio equal v_kinetic/(" << p.particles * p.particle_mass_kg * g * 0.5 * (s.bed.diameter_min_m + s.bed.diameter_max_m) << ")\n"
     << "print \"vibcon_settled time_s ${settle_time} ke_ratio ${settle_ratio}\"\n"
-    << "unfix insert\nreset_timestep 0\n\n";
+    << "unfix insert\nreset_timestep 0\n"
+    // The settled heap with its contact histories: other drives of the same bed start from it.
+    << "write_restart " << settled_folder << '/' << settled_restart_file << "\n\n";
+  return o.str();
+}
 
+std::string deck_vibration(const Scenario& s, const CasePlan& p, const std::vector<std::string>& mesh_ids) {
+  const Drive& dr = s.drive;
+  std::ostringstream o;
+  o << std::setprecision(17);
   o << "# Vibration: X(t) = A sin(2 pi f t)";
   if (dr.has_normal_motion()) o << ", Z(t) = r A sin(2 pi f t + psi)";
-  o << ", every surface.\n";
+  o << ", every surface.\n"
+    << "timestep " << p.time_step_s << "\n";
   for (const std::string& id : mesh_ids) {
     o << "fix drive_x_" << id << " all move/mesh mesh " << id << " wiggle amplitude " << dr.amplitude_m()
       << " 0 0 period " << dr.period_s() << "\n";
@@ -158,6 +201,25 @@ std::string deck_text(const Scenario& s, const DemSettings& d, const CasePlan& p
   o << "\"\nthermo " << p.steps_per_sample << "\n"
     << "run " << p.vibration_steps << "\n";
   return o.str();
+}
+
+}  // namespace
+
+std::string deck_preamble(const Scenario& s, const DemSettings& d, const CasePlan& p,
+                          const std::vector<std::string>& mesh_ids) {
+  return deck_header(s) + create_box(s, p) + deck_physics(s, d, p.time_step_s, mesh_ids, p);
+}
+
+std::string deck_text(const Scenario& s, const DemSettings& d, const CasePlan& p,
+                      const std::vector<std::string>& mesh_ids, std::uint64_t seed, bool from_settled) {
+  if (!from_settled)
+    // Settling at the drive-independent step, so that the saved heap serves every drive.
+    return deck_header(s) + create_box(s, p) + deck_physics(s, d, p.settle_time_step_s, mesh_ids, p) + deck_heap_and_settling(s, p, seed) +
+           deck_vibration(s, p, mesh_ids);
+  // The restart brings the particles with their contact histories (walls included).
+  return deck_header(s) + "\n# The settled heap: a copy of a settled state's " + settled_restart_file + ".\nread_restart " +
+         start_restart_file + "\n" + deck_physics(s, d, p.time_step_s, mesh_ids, p) + deck_probes(p) +
+         change_box(s, p) + deck_vibration(s, p, mesh_ids);
 }
 
 }  // namespace vibcon::dem::liggghts

@@ -75,6 +75,12 @@ Frame read_dump(const fs::path& file) {
   return f;
 }
 
+std::string version_from_banner(const std::string& text) {
+  static const std::regex banner(R"(LIGGGHTS \(Version ([^,)]+))");
+  std::smatch m;
+  return std::regex_search(text, m, banner) ? m[1].str() : std::string();
+}
+
 LogFacts read_log(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("LIGGGHTS log " + file.string() + " is missing: the case has not run");
@@ -85,6 +91,7 @@ LogFacts read_log(const fs::path& file) {
   std::string s;
   std::smatch m;
   while (std::getline(in, s)) {
+    if (facts.version.empty()) facts.version = version_from_banner(s);
     if (std::regex_search(s, m, loop)) {
       facts.loop_time_s = std::stod(m[1]);
       facts.ranks = std::stoi(m[2]);
@@ -261,8 +268,27 @@ nlohmann::json read_case(const fs::path& dir) {
   nlohmann::json per_period = nlohmann::json::array();
   for (double v : period_vc) per_period.push_back(v * 1e3);
   const double steps = static_cast<double>(p.vibration_steps);
+  // A case that started from a settled state did not settle: its settling is that state's.
+  const nlohmann::json from = c.value("settled_from", nlohmann::json());
+  const bool settled_here = from.is_null();
+  const double settle_time = settled_here ? log.settle_time_s : from.at("settle_time_s").get<double>();
+  const double settle_ratio = settled_here ? log.settle_ke_ratio : from.at("settle_ke_ratio").get<double>();
+  const fs::path own_settled = dir / settled_folder;
+  if (settled_here && fs::exists(own_settled / settled_restart_file))
+    write_file_atomically(own_settled / settled_info_file,
+                          nlohmann::json{{"preparation_hash", c.value("preparation_hash", "")},
+                                         {"settle_time_s", settle_time},
+                                         {"settle_ke_ratio", settle_ratio},
+                                         {"particles", p.particles},
+                                         {"liggghts_version", log.version},
+                                         {"created_utc", utc_timestamp()}}
+                                  .dump(2) + "\n");
+  nlohmann::json prov = provenance(s, c.value("seed", std::uint64_t{1}));
+  prov["engine"] = "liggghts";
+  prov["engine_version"] = log.version;
   nlohmann::json result = {
       {"engine", "liggghts"},
+      {"engine_version", log.version},
       {"conveying_velocity_mm_s", st.mean * 1e3},
       {"conveying_velocity_stddev_mm_s", st.stddev * 1e3},
       {"conveying_velocity_min_mm_s", st.min * 1e3},
@@ -286,13 +312,14 @@ nlohmann::json read_case(const fs::path& dir) {
       {"threads", log.ranks},
       {"mpi_ranks", log.ranks},
       {"memory_per_rank_mb", log.memory_per_rank_mb},
-      {"settled_from", (dir / deck_file).string()},
-      {"settle_time_s", log.settle_time_s},
-      {"settle_kinetic_energy_ratio", log.settle_ke_ratio},
+      {"settled_from", settled_here ? own_settled.string() : from.at("path").get<std::string>()},
+      {"settled_here", settled_here},
+      {"settle_time_s", settle_time},
+      {"settle_kinetic_energy_ratio", settle_ratio},
       {"dem_settings", settings},
       {"liggghts_plan", c["plan"]},
       {"scenario", scenario_to_json(s)},
-      {"provenance", provenance(s, c.value("seed", std::uint64_t{1}))},
+      {"provenance", prov},
   };
   write_file_atomically(dir / result_file, result.dump(2) + "\n");
   return result;

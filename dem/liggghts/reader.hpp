@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,11 +30,18 @@ struct LogFacts {
   int ranks = 0;
   double settle_time_s = 0.0, settle_ke_ratio = 0.0;
   double memory_per_rank_mb = 0.0;
+  std::string version;  // "LIGGGHTS-PUBLIC 3.8.0", from the banner; "" when absent
 };
 LogFacts read_log(const std::filesystem::path& file);
 
-// Reads the case folder after its run, writes timeseries.csv and result.json there, and returns
-// the result. std::runtime_error when the output is missing, incomplete or malformed.
+// The version in LIGGGHTS' banner line "LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled ...)";
+// "" when the text holds no banner.
+std::string version_from_banner(const std::string& text);
+
+// Reads the case folder after its run, writes timeseries.csv and result.json there (and, when
+// the case settled its own heap, settled/heap.json, which makes settled/ a settled state other
+// drives can start from), and returns the result. std::runtime_error when the output is
+// missing, incomplete or malformed.
 nlohmann::json read_case(const std::filesystem::path& case_dir);
 
 }  // namespace vibcon::dem::liggghts

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <thread>
 
 #include "dem/liggghts/case.hpp"
+#include "dem/liggghts/reader.hpp"
 
 namespace vibcon::dem::liggghts {
 
@@ -66,6 +68,22 @@ std::string quoted(const std::string& s) {
 }
 
 }  // namespace
+
+std::string liggghts_version(const Toolchain& tools) {
+  // Without mpirun: one process is enough to print the banner, and it takes a second.
+  const std::string cmd = quoted(tools.liggghts) + " -echo none -log none -in /dev/null < /dev/null 2>&1";
+  std::string out;
+  if (FILE* pipe = popen(cmd.c_str(), "r")) {
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, pipe)) out += buf;
+    pclose(pipe);
+  }
+  const std::string v = version_from_banner(out);
+  if (v.empty())
+    throw std::runtime_error("`" + tools.liggghts + " -in /dev/null` printed no LIGGGHTS version banner; it printed:\n" +
+                             out.substr(0, 2000));
+  return v;
+}
 
 void run_case(const fs::path& case_dir, int ranks, const Toolchain& tools) {
   if (ranks < 1) throw std::runtime_error("--np must be >= 1");

@@ -17,6 +17,10 @@ Toolchain find_toolchain();
 // The executable's full path on PATH, or "" where it is not found.
 std::string find_on_path(const std::string& name);
 
+// The version of the LIGGGHTS executable ("LIGGGHTS-PUBLIC 3.8.0"), from the banner it prints
+// on an empty input; std::runtime_error with what it printed when there is none.
+std::string liggghts_version(const Toolchain& tools);
+
 // Runs the deck of the case folder with `ranks` MPI ranks; stdout and stderr go to
 // liggghts.out there. std::runtime_error with the last lines of the log when it exits non-zero.
 void run_case(const std::filesystem::path& case_dir, int ranks, const Toolchain& tools);

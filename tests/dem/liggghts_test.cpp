@@ -1,5 +1,6 @@
 // The LIGGGHTS engine end to end: a tiny case runs through mpirun and is read back into a result
-// whose particle count and vibrated time are the deck's; a sphere dropped on the floor rebounds
+// whose particle count and vibrated time are the deck's; a second case started from its settled
+// heap does not settle and starts from exactly that heap; a sphere dropped on the floor rebounds
 // with the restitution of the embedded engine (within 5%). Where LIGGGHTS is not installed each
 // test prints "SKIPPED: LIGGGHTS not installed" and CTest reports it as skipped.
 #include <catch2/catch.hpp>
@@ -84,7 +85,10 @@ TEST_CASE("a tiny LIGGGHTS case runs and reads back with the deck's particle cou
   CHECK(std::isfinite(r["conveying_velocity_mm_s"].get<double>()));
   CHECK(r["particle_steps_per_s"].get<double>() > 0.0);
   CHECK(r["settle_time_s"].get<double>() > 0.0);
-  CHECK(r["settle_time_s"].get<double>() <= d.settle_max_time_s + p.time_step_s);
+  CHECK(r["settle_time_s"].get<double>() <= d.settle_max_time_s + p.settle_time_step_s);
+  CHECK(r["settled_here"].get<bool>());
+  CHECK(r["provenance"]["engine"] == "liggghts");
+  CHECK(r["provenance"]["engine_version"].get<std::string>().rfind("LIGGGHTS", 0) == 0);
 
   // The time series has the embedded engine's columns and one row per sample.
   std::ifstream ts(fs::path(o.output_dir) / timeseries_file);
@@ -98,7 +102,42 @@ TEST_CASE("a tiny LIGGGHTS case runs and reads back with the deck's particle cou
   }
   CHECK(rows == static_cast<std::size_t>(p.vibration_steps / p.steps_per_sample + 1));
   CHECK(std::stod(last.substr(0, last.find(','))) == Approx(o.duration_s).epsilon(1e-9));
+
+  // The same drive from the settled heap: no settling, the very same particles at the start.
+  RunOptions again = o;
+  again.output_dir = fresh_dir("tiny_from_settled").string();
+  again.settled_path = (fs::path(o.output_dir) / lg::settled_folder).string();
+  lg::write_case(s, d, again);
+  lg::run_case(again.output_dir, 2, lg::find_toolchain());
+  const nlohmann::json r2 = lg::read_case(again.output_dir);
+  CHECK_FALSE(r2["settled_here"].get<bool>());
+  CHECK(r2["settled_from"] == again.settled_path);
+  CHECK(r2["settle_time_s"] == r["settle_time_s"]);
+  CHECK(lg::read_log(fs::path(again.output_dir) / lg::log_file).settle_time_s == 0.0);  // no settling printed
+  const lg::Frame a = lg::read_dump(fs::path(o.output_dir) / lg::dump_folder / "vib_0.txt");
+  const lg::Frame b = lg::read_dump(fs::path(again.output_dir) / lg::dump_folder / "vib_0.txt");
+  REQUIRE(a.rows.size() == b.rows.size());
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < a.rows.size(); ++k) {
+    const lg::DumpRow &u = a.rows[k], &v = b.rows[k];
+    same += u.id == v.id && u.x == v.x && u.y == v.y && u.z == v.z && u.vx == v.vx && u.vy == v.vy && u.vz == v.vz &&
+            u.wx == v.wx && u.wy == v.wy && u.wz == v.wz;
+  }
+  CHECK(same == a.rows.size());
+  // After the start only round-off separates them (LIGGGHTS orders the atoms anew on a restart).
+  CHECK(r2["conveying_velocity_mm_s"].get<double>() == Approx(r["conveying_velocity_mm_s"].get<double>()).epsilon(0.01));
+
+  // A settled state is refused for another bed, and a folder that is not one is refused.
+  Scenario other = s;
+  other.bed.particle_count = 299;
+  RunOptions wrong = again;
+  wrong.output_dir = fresh_dir("tiny_wrong_bed").string();
+  CHECK_THROWS_WITH(lg::write_case(other, d, wrong), Catch::Contains("settled for another bed"));
+  wrong.settled_path = o.output_dir;
+  CHECK_THROWS_WITH(lg::write_case(s, d, wrong), Catch::Contains("not a LIGGGHTS settled state"));
+  CHECK_FALSE(fs::exists(wrong.output_dir));
   fs::remove_all(o.output_dir);
+  fs::remove_all(again.output_dir);
 }
 
 TEST_CASE("a truncated dump and a missing log are clear failures", "[dem][liggghts]") {
