@@ -3,6 +3,7 @@ add_library(vibcon_calibrate
   calibration_file.cpp
   campaign.cpp
   campaign_design.cpp
+  dem_engine.cpp
   dataset.cpp
   fit.cpp
   objective.cpp
@@ -10,5 +11,5 @@ add_library(vibcon_calibrate
   point_overrides.cpp
   uncertainty.cpp
   verify.cpp)
-target_link_libraries(vibcon_calibrate PUBLIC vibcon_models vibcon_dem Eigen3::Eigen NLopt::nlopt
+target_link_libraries(vibcon_calibrate PUBLIC vibcon_models vibcon_dem vibcon_dem_liggghts Eigen3::Eigen NLopt::nlopt
   PRIVATE OpenMP::OpenMP_CXX)

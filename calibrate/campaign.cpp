@@ -15,10 +15,6 @@ namespace vibcon::calibrate {
 
 namespace fs = std::filesystem;
 
-DemRunner embedded_dem_runner() {
-  return [](const Scenario& s, const dem::DemSettings& d, const dem::RunOptions& o) { return dem::run_dem(s, d, o); };
-}
-
 const char* run_status_name(RunStatus s) {
   switch (s) {
     case RunStatus::Cached: return "cached";
@@ -31,16 +27,24 @@ const char* run_status_name(RunStatus s) {
   return "?";
 }
 
-std::string cache_key(const CampaignDesign& design, const CampaignPoint& point) {
+std::string cache_key(const CampaignDesign& design, const CampaignPoint& point, const DemEngine& engine) {
   const dem::RunOptions& o = design.run;
-  // Threads are left out: the DEM promises the same result for any thread count only within a
-  // build, but a cache made with 1 thread is as good a measurement as one made with 2.
-  const nlohmann::json key = {{"scenario_hash", scenario_hash(point.scenario)},
-                              {"dem_settings", dem::settings_to_json(design.settings)},
-                              {"duration_s", o.duration_s},
-                              {"output_interval_s", o.output_interval_s},
-                              {"seed", o.seed},
-                              {"engine_version", vibcon_version()}};
+  // Threads (and MPI ranks) are left out: the DEM promises the same result for any thread count
+  // only within a build, but a cache made with 1 thread is as good a measurement as one made
+  // with 2.
+  nlohmann::json key = {{"scenario_hash", scenario_hash(point.scenario)},
+                        {"dem_settings", dem::settings_to_json(design.settings)},
+                        {"duration_s", o.duration_s},
+                        {"output_interval_s", o.output_interval_s},
+                        {"seed", o.seed},
+                        {"engine_version", vibcon_version()}};
+  // The embedded engine's keys stay those of the caches made before there was a second engine
+  // (data/dem-cache/); any other engine adds its name and version, so two engines never share
+  // an entry and a new LIGGGHTS reruns its points.
+  if (engine.name != embedded_engine_name) {
+    key["engine"] = engine.name;
+    key["engine_program_version"] = engine.version;
+  }
   return text_hash_hex(key.dump());
 }
 
@@ -68,12 +72,22 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(read_text_file(p.string()));
 }
 
+// Copies a settled state (a file or a folder) into the shared place under a temporary name,
+// then renames it: an interrupted copy never passes for a settled bed.
+void share_settled_state(const fs::path& from, const fs::path& shared) {
+  const fs::path partial = shared.string() + ".partial";
+  fs::remove_all(partial);
+  fs::copy(from, partial, fs::copy_options::recursive);
+  fs::rename(partial, shared);
+}
+
 }  // namespace
 
 CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSettings& settings,
-                             const DemRunner& runner) {
+                             const DemEngine& engine) {
   if (settings.cache_dir.empty()) throw InputError("--cache: must be given");
   if (design.points.empty()) throw InputError(design.path + ": the design is empty");
+  for (const CampaignPoint& p : design.points) check_point_for_engine(engine.name, p.id, p.scenario, design.settings, design.run);
   const fs::path cache(settings.cache_dir);
   fs::create_directories(cache / "settled");
 
@@ -84,7 +98,7 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
   out.dataset.base = design.base;
   for (size_t i = 0; i < design.points.size(); ++i) {
     const CampaignPoint& p = design.points[i];
-    const std::string key = cache_key(design, p);
+    const std::string key = cache_key(design, p, engine);
     const fs::path dir = cache / key;
     RunRecord rec{p.id, key, RunStatus::Ran, 0.0, ""};
     nlohmann::json result;
@@ -103,13 +117,13 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
       o.output_dir = dir.string();
       o.quiet = true;
       o.resume = fs::exists(dir / dem::checkpoint_file);
-      const fs::path shared_bed = cache / "settled" / (dem::preparation_hash(p.scenario, design.settings, o.seed) + ".bin");
+      const fs::path shared_bed = cache / "settled" / engine.settled_name(p.scenario, design.settings, o.seed);
       if (!o.resume && fs::exists(shared_bed)) o.settled_path = shared_bed.string();
       rec.status = o.resume ? RunStatus::Resumed : RunStatus::Ran;
       try {
-        result = runner(p.scenario, design.settings, o);
-        if (fs::exists(dir / dem::settled_file) && !fs::exists(shared_bed))
-          fs::copy_file(dir / dem::settled_file, shared_bed);
+        result = engine.run(p.scenario, design.settings, o);
+        if (fs::exists(dir / engine.settled_state) && !fs::exists(shared_bed))
+          share_settled_state(dir / engine.settled_state, shared_bed);
       } catch (const InputError&) {
         throw;  // bad input is the user's to fix, not a failed measurement
       } catch (const std::exception& e) {
@@ -139,6 +153,9 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
   prov["cache"] = settings.cache_dir;
   prov["dem_settings"] = dem::settings_to_json(design.settings);
   prov["duration_s"] = design.run.duration_s;
+  prov["engine"] = engine.name;
+  prov["engine_version"] = engine.version;
+  for (const auto& [k, v] : engine.run_settings.items()) prov[k] = v;
   prov["not_run"] = not_run;  // points of the design still missing from this dataset
   out.dataset.provenance = prov;
   return out;

@@ -1,6 +1,6 @@
-// Running a campaign: every point of the design through the DEM, each run cached in its own
-// folder under the cache directory, named by a hash of its scenario, DEM settings, run options
-// and engine version. Restarting a campaign redoes no finished run (its result.json is read
+// Running a campaign: every point of the design through a DEM engine (dem_engine.hpp), each
+// run cached in its own folder under the cache directory, named by a hash of its scenario, DEM
+// settings, run options and engine (name and version). Restarting a campaign redoes no finished run (its result.json is read
 // back), resumes the run that was in progress from its checkpoint, and leaves recorded failures
 // alone unless asked to retry them. Settled beds are shared: runs that differ only in the drive
 // start from the same settled state. A run that blows up is recorded as failed with its
@@ -14,12 +14,9 @@
 
 #include "calibrate/campaign_design.hpp"
 #include "calibrate/dataset.hpp"
+#include "calibrate/dem_engine.hpp"
 
 namespace vibcon::calibrate {
-
-// The DEM entry point; injectable so that tests can count and interrupt runs.
-using DemRunner = std::function<nlohmann::json(const Scenario&, const dem::DemSettings&, const dem::RunOptions&)>;
-DemRunner embedded_dem_runner();
 
 enum class RunStatus { Cached, Resumed, Ran, Failed, PreviouslyFailed, NotRun };
 const char* run_status_name(RunStatus s);
@@ -41,16 +38,17 @@ struct CampaignSettings {
   std::function<void(size_t, size_t, const RunRecord&)> on_run;
 };
 
-// The cache folder name of a point.
-std::string cache_key(const CampaignDesign& design, const CampaignPoint& point);
+// The cache folder name of a point run by the engine.
+std::string cache_key(const CampaignDesign& design, const CampaignPoint& point, const DemEngine& engine);
 
 struct CampaignOutcome {
   Dataset dataset;
   std::vector<RunRecord> runs;
 };
 
+// InputError, before anything is written, for a point the engine cannot run.
 CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSettings& settings,
-                             const DemRunner& runner);
+                             const DemEngine& engine);
 
 // A dataset point from a DEM result JSON (v_c, spread over measured periods, state, time).
 DataPoint point_from_result(const CampaignPoint& p, const nlohmann::json& result);

@@ -1,8 +1,10 @@
-// `vibcon campaign`: the embedded DEM over a design of experiments from a campaign file, each
-// run cached (restarts redo nothing finished and resume the run in progress), progress with an
-// ETA over the whole campaign, failed runs recorded; writes the dataset JSON.
+// `vibcon campaign`: a DEM engine (embedded, or LIGGGHTS with --engine liggghts) over a design
+// of experiments from a campaign file, each run cached (restarts redo nothing finished and
+// resume the run in progress), progress with an ETA over the whole campaign, failed runs
+// recorded; writes the dataset JSON.
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "calibrate/campaign.hpp"
 #include "cli/commands.hpp"
@@ -24,19 +26,37 @@ struct CampaignOptionsCli {
   bool quiet = false;
   bool list = false;
   int threads = 0;  // 0: the campaign file's
+  std::string engine = calibrate::embedded_engine_name;
+  std::optional<int> ranks;  // liggghts: MPI ranks per run
 };
 
-void run(const CampaignOptionsCli& o) {
-  calibrate::CampaignDesign design = calibrate::read_campaign(o.campaign_path);
+void check_engine_options(const CampaignOptionsCli& o) {
+  calibrate::check_engine_name(o.engine);
+  if (o.ranks && (*o.ranks < 1 || *o.ranks > 4096)) throw_bad_field("--np", *o.ranks, "must be in [1, 4096]");
+  const bool liggghts = o.engine == calibrate::liggghts_engine_name;
+  if (o.ranks && !liggghts) throw InputError("--np: MPI ranks belong to --engine liggghts (the embedded engine takes --threads)");
+  if (o.threads != 0 && liggghts) throw InputError("--threads: OpenMP threads belong to the embedded engine (LIGGGHTS takes --np)");
   if (o.threads < 0 || o.threads > 256) throw_bad_field("--threads", o.threads, "must be in [0, 256]");
+}
+
+void run(const CampaignOptionsCli& o) {
+  check_engine_options(o);
+  calibrate::CampaignDesign design = calibrate::read_campaign(o.campaign_path);
   if (o.threads > 0) design.run.threads = o.threads;
+  // Every point must suit the engine before LIGGGHTS is looked for or anything is written.
+  for (const auto& p : design.points)
+    calibrate::check_point_for_engine(o.engine, p.id, p.scenario, design.settings, design.run);
+  if (!o.list) require_writable_output("--output", o.output);
+  const calibrate::DemEngine engine = o.engine == calibrate::liggghts_engine_name
+                                          ? calibrate::liggghts_engine(o.ranks.value_or(2))
+                                          : calibrate::embedded_engine();
   if (o.list) {
     for (const auto& p : design.points)
       std::printf("%-14s %-6s %s  %s\n", p.id.c_str(), calibrate::role_name(p.role),
-                  calibrate::cache_key(design, p).c_str(), p.overrides.dump().c_str());
+                  calibrate::cache_key(design, p, engine).c_str(), p.overrides.dump().c_str());
     return;
   }
-  require_writable_output("--output", o.output);
+  if (!o.quiet) std::printf("vibcon campaign: %zu points, engine %s %s\n", design.points.size(), engine.name.c_str(), engine.version.c_str());
   calibrate::CampaignSettings cs;
   cs.cache_dir = o.cache_dir;
   cs.retry_failed = o.retry_failed;
@@ -50,7 +70,7 @@ void run(const CampaignOptionsCli& o) {
                  r.message.empty() ? "" : ("  " + r.message).c_str());
     std::fflush(stdout);
   };
-  const auto out = calibrate::run_campaign(design, cs, calibrate::embedded_dem_runner());
+  const auto out = calibrate::run_campaign(design, cs, engine);
   progress.finish();
   write_file_atomically(o.output, calibrate::dataset_to_json(out.dataset).dump(2) + "\n");
   if (o.quiet) return;
@@ -64,13 +84,15 @@ void run(const CampaignOptionsCli& o) {
 
 void register_campaign_command(CLI::App& app) {
   auto o = std::make_shared<CampaignOptionsCli>();
-  CLI::App* cmd = app.add_subcommand("campaign", "Run the embedded DEM over a design of experiments (cached, resumable) and write the dataset");
+  CLI::App* cmd = app.add_subcommand("campaign", "Run a DEM engine over a design of experiments (cached, resumable) and write the dataset");
   cmd->add_option("campaign", o->campaign_path, "Campaign file (TOML; see the README, Calibration and verification)")->required();
   cmd->add_option("--cache", o->cache_dir, "Run cache folder: one subfolder per run, named by its hash")->required();
   cmd->add_option("-o,--output", o->output, "Dataset JSON to write")->required();
   cmd->add_flag("--retry-failed", o->retry_failed, "Run again the points that failed before");
   cmd->add_flag("--cached-only", o->cached_only, "Run nothing: write the dataset of the runs finished so far");
-  cmd->add_option("--threads", o->threads, "OpenMP threads per run (default: the campaign file's)");
+  cmd->add_option("--engine", o->engine, "DEM engine: embedded (this program) or liggghts (LIGGGHTS through mpirun)")->capture_default_str();
+  cmd->add_option("--np", o->ranks, "liggghts: MPI ranks per run, in [1, 4096] (default 2)");
+  cmd->add_option("--threads", o->threads, "embedded: OpenMP threads per run (default: the campaign file's)");
   cmd->add_flag("--list", o->list, "Print the expanded points and their cache keys, run nothing");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress line and no per-run lines");
   cmd->callback([o] { run(*o); });

@@ -1,6 +1,7 @@
 // Campaigns: Latin hypercube strata, the run cache, resume after an interruption, failed runs
-// recorded and skipped. The DEM is replaced by an injected runner that writes what the real one
-// writes (checkpoint, settled state, result), so the cache logic is tested in milliseconds.
+// recorded and skipped, settled beds shared, engines never sharing a cache entry. The DEM is
+// replaced by an injected runner that writes what the real one writes (checkpoint, settled
+// state, result), so the cache logic is tested in milliseconds.
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <vector>
 
 #include "calibrate/campaign.hpp"
 #include "core/input_error.hpp"
@@ -57,12 +59,27 @@ struct FakeDem {
   int interrupt_at_call = -1;  // throws Interrupted at this call, after writing a checkpoint
   int total = 0;
   std::string blow_up_amplitude_mm;
+  std::string settled_state;               // relative path a run that settles writes ("": none)
+  bool settled_is_folder = false;
+  std::vector<std::string> settled_paths;  // RunOptions::settled_path of each call
 
   nlohmann::json operator()(const Scenario& s, const dem::DemSettings&, const dem::RunOptions& o) {
     ++total;
     calls[o.output_dir]++;
     if (o.resume) resumed.insert(o.output_dir);
+    settled_paths.push_back(o.settled_path);
     fs::create_directories(o.output_dir);
+    if (!settled_state.empty() && o.settled_path.empty()) {
+      const fs::path st = fs::path(o.output_dir) / settled_state;
+      if (settled_is_folder) {
+        fs::create_directories(st);
+        write_file_atomically(st / "heap.restart", "heap");
+        write_file_atomically(st / "heap.json", "{}");
+      } else {
+        fs::create_directories(st.parent_path());
+        write_file_atomically(st, "heap");
+      }
+    }
     write_file_atomically(fs::path(o.output_dir) / dem::checkpoint_file, "state");
     if (total == interrupt_at_call) throw Interrupted{};
     const double a_mm = s.drive.amplitude_m() * 1e3;
@@ -78,8 +95,8 @@ struct FakeDem {
   }
 };
 
-DemRunner runner_of(FakeDem& f) {
-  return [&f](const Scenario& s, const dem::DemSettings& d, const dem::RunOptions& o) { return f(s, d, o); };
+DemEngine engine_of(FakeDem& f) {
+  return embedded_engine([&f](const Scenario& s, const dem::DemSettings& d, const dem::RunOptions& o) { return f(s, d, o); });
 }
 
 }  // namespace
@@ -117,15 +134,15 @@ TEST_CASE("an interrupted campaign redoes none of its finished runs and resumes 
 
   FakeDem first;
   first.interrupt_at_call = 3;  // two runs finish, the third is killed after a checkpoint
-  CHECK_THROWS_AS(run_campaign(d, cs, runner_of(first)), Interrupted);
+  CHECK_THROWS_AS(run_campaign(d, cs, engine_of(first)), Interrupted);
   CHECK(first.total == 3);
 
   FakeDem second;
-  const CampaignOutcome out = run_campaign(d, cs, runner_of(second));
+  const CampaignOutcome out = run_campaign(d, cs, engine_of(second));
   CHECK(second.total == 3);  // the interrupted one and the two never started
   for (int i = 0; i < 2; ++i)
-    CHECK(second.calls.count((fs::path(cs.cache_dir) / cache_key(d, d.points[i])).string()) == 0);
-  const std::string third = (fs::path(cs.cache_dir) / cache_key(d, d.points[2])).string();
+    CHECK(second.calls.count((fs::path(cs.cache_dir) / cache_key(d, d.points[i], embedded_engine())).string()) == 0);
+  const std::string third = (fs::path(cs.cache_dir) / cache_key(d, d.points[2], embedded_engine())).string();
   CHECK(second.resumed == std::set<std::string>{third});
   REQUIRE(out.dataset.points.size() == 5);
   CHECK(out.runs[0].status == RunStatus::Cached);
@@ -133,7 +150,7 @@ TEST_CASE("an interrupted campaign redoes none of its finished runs and resumes 
   CHECK(out.dataset.points[1].velocity_m_s.value() == Approx(3e-3));
 
   FakeDem third_pass;
-  run_campaign(d, cs, runner_of(third_pass));
+  run_campaign(d, cs, engine_of(third_pass));
   CHECK(third_pass.total == 0);
 }
 
@@ -145,7 +162,7 @@ TEST_CASE("a run that blows up is recorded as failed, the campaign goes on, and 
   cs.cache_dir = (dir / "cache").string();
   FakeDem f;
   f.blow_up_amplitude_mm = "0.3";
-  const CampaignOutcome out = run_campaign(d, cs, runner_of(f));
+  const CampaignOutcome out = run_campaign(d, cs, engine_of(f));
   CHECK(f.total == 5);
   REQUIRE(out.dataset.failed.size() == 1);
   CHECK(out.dataset.failed[0].id == "amp-02");
@@ -153,21 +170,86 @@ TEST_CASE("a run that blows up is recorded as failed, the campaign goes on, and 
   CHECK(out.dataset.points.size() == 4);
 
   FakeDem again;
-  const CampaignOutcome out2 = run_campaign(d, cs, runner_of(again));
+  const CampaignOutcome out2 = run_campaign(d, cs, engine_of(again));
   CHECK(again.total == 0);
   CHECK(out2.runs[1].status == RunStatus::PreviouslyFailed);
   cs.retry_failed = true;
-  run_campaign(d, cs, runner_of(again));
+  run_campaign(d, cs, engine_of(again));
   CHECK(again.total == 1);
 }
 
 TEST_CASE("the cache key changes with the scenario and the DEM settings, not with threads", "[calibrate][campaign]") {
   const fs::path dir = fresh_dir("key");
   CampaignDesign d = read_campaign(write_campaign(dir, five_points).string());
-  const std::string k = cache_key(d, d.points[0]);
-  CHECK(k != cache_key(d, d.points[1]));
+  const DemEngine e = embedded_engine();
+  const std::string k = cache_key(d, d.points[0], e);
+  CHECK(k != cache_key(d, d.points[1], e));
   d.run.threads = 2;
-  CHECK(k == cache_key(d, d.points[0]));
+  CHECK(k == cache_key(d, d.points[0], e));
   d.settings.rayleigh_fraction = 0.2;
-  CHECK(k != cache_key(d, d.points[0]));
+  CHECK(k != cache_key(d, d.points[0], e));
+}
+
+TEST_CASE("two engines, or two LIGGGHTS versions, never share a cache entry", "[calibrate][campaign]") {
+  const fs::path dir = fresh_dir("engines");
+  const CampaignDesign d = read_campaign(write_campaign(dir, five_points).string());
+  DemEngine other = embedded_engine();
+  other.name = liggghts_engine_name;
+  other.version = "LIGGGHTS-PUBLIC 3.8.0";
+  const std::string embedded = cache_key(d, d.points[0], embedded_engine());
+  const std::string liggghts = cache_key(d, d.points[0], other);
+  CHECK(embedded != liggghts);
+  other.version = "LIGGGHTS-PUBLIC 3.9.0";
+  CHECK(cache_key(d, d.points[0], other) != liggghts);
+}
+
+TEST_CASE("the embedded engine's cache keys are those of the shipped reference cache", "[calibrate][campaign]") {
+  // Adding engines must not orphan data/dem-cache/: every point of the reference campaign
+  // still finds its finished run there.
+  const CampaignDesign d = read_campaign("data/campaigns/reference.toml");
+  REQUIRE(d.points.size() == 28);
+  for (const CampaignPoint& p : d.points) {
+    INFO(p.id);
+    CHECK(fs::exists(fs::path("data/dem-cache") / cache_key(d, p, embedded_engine()) / "result.json"));
+  }
+}
+
+TEST_CASE("runs that differ only in the drive start from the first one's settled bed, file or folder",
+          "[calibrate][campaign]") {
+  for (const bool folder : {false, true}) {
+    INFO((folder ? "settled state is a folder" : "settled state is a file"));
+    const fs::path dir = fresh_dir(folder ? "settled-folder" : "settled-file");
+    const CampaignDesign d = read_campaign(write_campaign(dir, five_points).string());
+    CampaignSettings cs;
+    cs.cache_dir = (dir / "cache").string();
+    FakeDem f;
+    f.settled_state = folder ? "liggghts/settled" : "settled.bin";
+    f.settled_is_folder = folder;
+    DemEngine e = engine_of(f);
+    e.settled_state = f.settled_state;
+    run_campaign(d, cs, e);
+    // The amplitude group differs only in A: the first settles, the two others start from it.
+    REQUIRE(f.settled_paths.size() == 5);
+    CHECK(f.settled_paths[0].empty());
+    const fs::path shared = fs::path(cs.cache_dir) / "settled" / e.settled_name(d.points[0].scenario, d.settings, d.run.seed);
+    CHECK(f.settled_paths[1] == shared.string());
+    CHECK(f.settled_paths[2] == shared.string());
+    CHECK(fs::exists(folder ? shared / "heap.json" : shared));
+    CHECK_FALSE(fs::exists(shared.string() + ".partial"));
+  }
+}
+
+TEST_CASE("a campaign with LIGGGHTS refuses a point it cannot run before writing anything", "[calibrate][campaign]") {
+  const fs::path dir = fresh_dir("liggghts-periodic");
+  const CampaignDesign d = read_campaign(
+      write_campaign(dir, "name = \"p\"\n[dem]\nperiodic = true\n[defaults]\nbed_depth_mm = 0.6\n"
+                          "[[group]]\nname = \"a\"\npoints = [{amplitude_mm = 0.4}]\n").string());
+  CampaignSettings cs;
+  cs.cache_dir = (dir / "cache").string();
+  FakeDem f;
+  DemEngine e = engine_of(f);
+  e.name = liggghts_engine_name;
+  CHECK_THROWS_WITH(run_campaign(d, cs, e), Catch::Contains("point a-01, --engine liggghts: --periodic"));
+  CHECK(f.total == 0);
+  CHECK_FALSE(fs::exists(cs.cache_dir));
 }

@@ -49,6 +49,18 @@ expect_rejected "unknown model" "must be one of" \
   calibrate -m no-such -d "$work/good.json" -o "$work/out/cal.json"
 expect_rejected "empty design" "the design is empty" \
   campaign "$work/empty.toml" --cache "$work/out/cache" -o "$work/out/d.json"
+printf 'name = "one"\n[dem]\nduration_s = 0.1\n[[group]]\nname = "a"\npoints = [{amplitude_mm = 0.4}]\n' > "$work/one.toml"
+printf 'name = "cell"\n[dem]\nperiodic = true\nduration_s = 0.1\n[defaults]\nbed_depth_mm = 0.6\n[[group]]\nname = "a"\npoints = [{amplitude_mm = 0.4}]\n' > "$work/cell.toml"
+expect_rejected "unknown DEM engine" "--engine = lammps: must be embedded or liggghts" \
+  campaign "$work/one.toml" --engine lammps --cache "$work/out/cache" -o "$work/out/d.json"
+expect_rejected "no MPI rank" "--np = 0: must be in \[1, 4096\]" \
+  campaign "$work/one.toml" --engine liggghts --np 0 --cache "$work/out/cache" -o "$work/out/d.json"
+expect_rejected "MPI ranks for the embedded engine" "--np: MPI ranks belong to --engine liggghts" \
+  campaign "$work/one.toml" --np 2 --cache "$work/out/cache" -o "$work/out/d.json"
+expect_rejected "OpenMP threads for LIGGGHTS" "--threads: OpenMP threads belong to the embedded engine" \
+  campaign "$work/one.toml" --engine liggghts --threads 2 --cache "$work/out/cache" -o "$work/out/d.json"
+expect_rejected "a periodic cell for LIGGGHTS" "point a-01, --engine liggghts: --periodic" \
+  campaign "$work/cell.toml" --engine liggghts --cache "$work/out/cache" -o "$work/out/d.json"
 expect_rejected "calibration of another model" "not \"layered\"" \
   verify -d "$work/good.json" --all -m layered --calibration "layered=$work/wrong-model.json" --json "$work/out/v.json"
 

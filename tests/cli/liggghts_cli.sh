@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# `vibcon dem --engine liggghts` at the command line, without needing LIGGGHTS itself: bad input
-# exits 2 writing nothing; a missing LIGGGHTS names the Debian packages; a run that exits
-# non-zero shows the end of its output; a case that never ran cannot be collected; a case-only
-# call writes the case folder. Usage: liggghts_cli.sh <vibcon executable>
+# `vibcon dem --engine liggghts` and `vibcon campaign --engine liggghts` at the command line,
+# without needing LIGGGHTS itself: bad input exits 2 writing nothing; a missing LIGGGHTS names
+# the Debian packages; a run that exits non-zero shows the end of its output (and in a campaign
+# is recorded as failed, with that output, and not retried); a case that never ran cannot be
+# collected; a case-only call writes the case folder. Usage: liggghts_cli.sh <vibcon executable>
 set -u
 vibcon=$1
 work=$(mktemp -d)
@@ -51,6 +52,20 @@ err=$("$vibcon" dem --engine liggghts -o "$work/h" "${fast[@]}" 2>&1); rc=$?
 check "case written twice" 2 $rc "already holds" "$err"
 err=$("$vibcon" dem --engine liggghts --collect -o "$work/h" "${fast[@]}" 2>&1); rc=$?
 check "collect before running" 1 $rc "has not run" "$err"
+
+# The same failing LIGGGHTS in a campaign: recorded like a DEM blow-up, the campaign goes on.
+printf '#!/bin/sh\n# answers the version query, fails every run\ncase "$*" in *"-in /dev/null"*) echo "LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, fake)"; exit 0;; esac\necho "ERROR: Lost atoms: original 200 current 3"\nexit 1\n' > "$work/fake-liggghts"
+printf 'name = "two"\n[dem]\nduration_s = 0.01\n[defaults]\nparticle_count = 200\n[[group]]\nname = "a"\npoints = [{amplitude_mm = 0.3}, {amplitude_mm = 0.4}]\n' > "$work/two.toml"
+lig_campaign=(campaign "$work/two.toml" --engine liggghts --cache "$work/cache")
+out=$(VIBCON_LIGGGHTS="$work/fake-liggghts" VIBCON_MPIRUN="$work/fake-mpirun" "$vibcon" "${lig_campaign[@]}" -o "$work/two.json" 2>&1); rc=$?
+check "campaign with a failing LIGGGHTS goes on" 0 $rc "2 runs, 0 measured, 2 failed" "$out"
+check "campaign failure shows LIGGGHTS' output" 0 $rc "  | ERROR: Lost atoms: original 200" "$out"
+[ "$(grep -l "Lost atoms" "$work"/cache/*/failed.json | wc -l)" = 2 ] || { echo "FAIL: the failed LIGGGHTS runs have no failed.json with their output"; failures=$((failures + 1)); }
+grep -q "Lost atoms" "$work/two.json" || { echo "FAIL: the dataset does not list the failed LIGGGHTS runs"; failures=$((failures + 1)); }
+out=$(VIBCON_LIGGGHTS="$work/fake-liggghts" VIBCON_MPIRUN="$work/fake-mpirun" "$vibcon" "${lig_campaign[@]}" -o "$work/two.json" 2>&1); rc=$?
+check "failed LIGGGHTS runs are not retried" 0 $rc "a-01 .*failed before" "$out"
+out=$(VIBCON_LIGGGHTS=/nonexistent/liggghts "$vibcon" "${lig_campaign[@]}" -o "$work/none.json" 2>&1); rc=$?
+check "campaign: liggghts missing" 1 $rc "liggghts and openmpi-bin" "$out" "$work/none.json"
 
 if [ "$failures" -ne 0 ]; then exit 1; fi
 echo "liggghts cli: all checks passed"
