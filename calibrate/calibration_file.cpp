@@ -63,6 +63,8 @@ nlohmann::json calibration_to_json(const FitProblem& problem, const FitResult& r
   prov["dataset"] = c.dataset->path;
   prov["dataset_name"] = c.dataset->name;
   prov["dataset_hash"] = c.dataset->hash;
+  if (c.dataset->provenance.is_object() && c.dataset->provenance.contains("dem_engines"))
+    prov["dem_engines"] = c.dataset->provenance["dem_engines"];
   return {
       {"format", "vibcon-calibration"},
       {"version", calibration_format_version},

@@ -18,6 +18,16 @@ namespace vibcon::calibrate {
 const char* source_name(Source s) { return s == Source::Dem ? "dem" : "experiment"; }
 const char* role_name(Role r) { return r == Role::Fit ? "fit" : "verify"; }
 
+std::string dataset_dem_engine(const Dataset& d) {
+  if (!d.provenance.is_object()) return "";
+  if (d.provenance.contains("engine") && d.provenance["engine"].is_string()) {
+    const std::string version = d.provenance.value("engine_version", "");
+    return d.provenance["engine"].get<std::string>() + (version.empty() ? "" : " " + version);
+  }
+  // Campaigns recorded no engine while the embedded DEM was the only one.
+  return d.provenance.contains("campaign") ? "embedded" : "";
+}
+
 double mean_sigma(double spread, int periods) {
   return periods > 0 ? spread / std::sqrt(static_cast<double>(periods)) : spread;
 }

@@ -67,6 +67,12 @@ Dataset parse_dataset(const nlohmann::json& j, const std::string& origin);
 // The JSON of a dataset, readable back by parse_dataset; base scenario embedded as TOML text.
 nlohmann::json dataset_to_json(const Dataset& d);
 
+// The DEM engine behind a campaign's dataset, as the campaign recorded it in the provenance:
+// "liggghts LIGGGHTS-PUBLIC 3.8.0", "embedded 0.1.0"; "embedded" for a campaign's dataset that
+// does not say (written before there was a second engine); "" for any other dataset (the
+// paper's facts, hand-written data).
+std::string dataset_dem_engine(const Dataset& d);
+
 // sigma of the mean from the period spread: spread / sqrt(periods) (spread itself if periods is 0).
 double mean_sigma(double spread, int periods);
 

@@ -40,6 +40,7 @@ std::string states_text(const std::vector<FlowState>& s) {
 calibrate::Dataset merge(const std::vector<std::string>& paths, std::vector<std::string>& left_out, int& held_out) {
   calibrate::Dataset all;
   std::string hashes;
+  nlohmann::json engines = nlohmann::json::array();
   for (const auto& path : paths) {
     calibrate::Dataset d = calibrate::read_dataset(path);
     if (all.points.empty() && all.name.empty()) all.base = d.base;
@@ -56,15 +57,20 @@ calibrate::Dataset merge(const std::vector<std::string>& paths, std::vector<std:
       all.points.push_back(std::move(p));
     }
     for (const auto& f : d.failed) left_out.push_back(d.name + "/" + f.id + ": DEM run failed: " + f.message);
+    const std::string engine = calibrate::dataset_dem_engine(d);
+    if (!engine.empty()) engines.push_back(engine);
   }
+  all.provenance = {{"dem_engines", engines}};  // read by the calibration file's provenance
   all.hash = paths.size() == 1 ? hashes : text_hash_hex(hashes);
   return all;
 }
 
 void print_report(const calibrate::FitProblem& p, const calibrate::FitResult& r, const calibrate::FitReport& rep,
                   const calibrate::Dataset& d, int held_out, const std::vector<std::string>& left_out) {
-  std::printf("vibcon calibrate: %s model, data %s (%zu points, %d held out for verify)\n", p.model->name().c_str(),
-              d.name.c_str(), p.points.size(), held_out);
+  std::string engines;
+  for (const auto& e : d.provenance["dem_engines"]) engines += (engines.empty() ? ", DEM engine " : " + ") + e.get<std::string>();
+  std::printf("vibcon calibrate: %s model, data %s (%zu points, %d held out for verify%s)\n", p.model->name().c_str(),
+              d.name.c_str(), p.points.size(), held_out, engines.c_str());
   std::printf("  fit        %d starts, %d evaluations (%d failed model runs), best start %d, cost %.4g, %.1f s\n",
               static_cast<int>(r.starts.size()), r.evaluations, r.failed_evaluations, r.best_start, r.cost, r.wall_time_s);
   std::printf("\n  %-22s %12s %12s  %s\n", "parameter", "value", "std. error", "bounds");

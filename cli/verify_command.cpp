@@ -60,8 +60,12 @@ void run(const VerifyOptionsCli& o) {
   std::vector<const Model*> models;
   for (const auto& name : o.models.empty() ? model_names() : o.models) models.push_back(&find_model(name));
   std::vector<calibrate::DataPoint> points;
-  for (const auto& path : o.data)
-    for (auto& p : calibrate::held_out_points(calibrate::read_dataset(path), o.all)) points.push_back(std::move(p));
+  nlohmann::json datasets = nlohmann::json::array();
+  for (const auto& path : o.data) {
+    const calibrate::Dataset d = calibrate::read_dataset(path);
+    datasets.push_back({{"path", path}, {"dem_engine", calibrate::dataset_dem_engine(d)}});
+    for (auto& p : calibrate::held_out_points(d, o.all)) points.push_back(std::move(p));
+  }
   if (points.empty())
     throw InputError("--data: no held-out DEM point with a v_c (role \"verify\"); --all verifies on every DEM point");
   // Every calibration is read before any work or output.
@@ -84,13 +88,16 @@ void run(const VerifyOptionsCli& o) {
   if (!o.json_path.empty()) require_writable_output("--json", o.json_path);
 
   std::printf("vibcon verify: %zu held-out DEM points; goal |error| <= max(20 %%, 0.5 mm/s)\n", points.size());
+  for (const auto& d : datasets)
+    if (!d["dem_engine"].get<std::string>().empty())
+      std::printf("  data %s: DEM engine %s\n", d["path"].get<std::string>().c_str(), d["dem_engine"].get<std::string>().c_str());
   std::vector<calibrate::VerifySummary> summaries;
   for (size_t k = 0; k < models.size(); ++k) {
     summaries.push_back(calibrate::verify_model(*models[k], params[k].first, params[k].second, points, PredictOptions{}));
     print_summary(summaries.back());
   }
   if (!o.json_path.empty()) {
-    nlohmann::json j = {{"points", points.size()}, {"models", nlohmann::json::array()}};
+    nlohmann::json j = {{"points", points.size()}, {"datasets", datasets}, {"models", nlohmann::json::array()}};
     for (const auto& s : summaries) {
       nlohmann::json rows = nlohmann::json::array();
       for (const auto& r : s.rows)

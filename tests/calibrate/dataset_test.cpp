@@ -1,5 +1,6 @@
 // Datasets: the shipped paper facts read and say what the paper says; missing or bad fields
-// are refused with the field named; a dataset survives writing and reading back.
+// are refused with the field named; a dataset survives writing and reading back; its DEM engine
+// is read from its provenance.
 #include <catch2/catch.hpp>
 
 #include "calibrate/dataset.hpp"
@@ -68,4 +69,14 @@ TEST_CASE("a dataset written and read back is the same dataset (same hash of con
   CHECK(scenario_hash(b.points[0].scenario) == scenario_hash(a.points[0].scenario));
   CHECK(*b.points[0].velocity_m_s == Approx(*a.points[0].velocity_m_s));
   CHECK(b.hash == c.hash);
+}
+
+TEST_CASE("the DEM engine of a dataset comes from its provenance", "[calibrate][dataset]") {
+  nlohmann::json j = minimal();
+  CHECK(dataset_dem_engine(parse_dataset(j, "mem")).empty());  // not from a campaign
+  CHECK(dataset_dem_engine(read_dataset(data_file("datasets/paper-facts.json").string())).empty());
+  // A campaign's dataset made before engines were recorded.
+  CHECK(dataset_dem_engine(read_dataset(data_file("datasets/reference-dem.json").string())) == "embedded");
+  j["provenance"] = {{"campaign", "c.toml"}, {"engine", "liggghts"}, {"engine_version", "LIGGGHTS-PUBLIC 3.8.0"}};
+  CHECK(dataset_dem_engine(parse_dataset(j, "mem")) == "liggghts LIGGGHTS-PUBLIC 3.8.0");
 }
