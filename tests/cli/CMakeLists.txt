@@ -14,3 +14,8 @@ add_test(NAME cli_liggghts_engine_options_and_failures
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_cli.sh $<TARGET_FILE:vibcon>)
 set_tests_properties(cli_liggghts_engine_options_and_failures
   PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+# Needs LIGGGHTS and mpirun; skipped (exit 77) where they are not installed.
+add_test(NAME cli_liggghts_campaign_resumes_and_feeds_calibrate_and_verify
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_campaign.sh $<TARGET_FILE:vibcon>)
+set_tests_properties(cli_liggghts_campaign_resumes_and_feeds_calibrate_and_verify
+  PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data" SKIP_RETURN_CODE 77)
