@@ -170,6 +170,8 @@ std::string deck_heap_and_settling(const Scenario& s, const CasePlan& p, std::ui
     << "variable settle_time equal step*dt\n"
     << "variable settle_ratio equal v_kinetic/(" << p.particles * p.particle_mass_kg * g * 0.5 * (s.bed.diameter_min_m + s.bed.diameter_max_m) << ")\n"
     << "print \"vibcon_settled time_s ${settle_time} ke_ratio ${settle_ratio}\"\n"
+    // As the embedded engine, refuse to vibrate a heap that has not settled: skip to the end.
+    << "if \"${kinetic} >= " << p.settle_kinetic_energy_limit_j << "\" then \"print vibcon_unsettled\" \"jump SELF unsettled\"\n"
     << "unfix insert\nreset_timestep 0\n"
     // The settled heap with its contact histories: other drives of the same bed start from it.
     << "write_restart " << settled_folder << '/' << settled_restart_file << "\n\n";
@@ -214,8 +216,8 @@ std::string deck_text(const Scenario& s, const DemSettings& d, const CasePlan& p
                       const std::vector<std::string>& mesh_ids, std::uint64_t seed, bool from_settled) {
   if (!from_settled)
     // Settling at the drive-independent step, so that the saved heap serves every drive.
-    return deck_header(s) + create_box(s, p) + deck_physics(s, d, p.settle_time_step_s, mesh_ids, p) + deck_heap_and_settling(s, p, seed) +
-           deck_vibration(s, p, mesh_ids);
+    return deck_header(s) + create_box(s, p) + deck_physics(s, d, p.settle_time_step_s, mesh_ids, p) +
+           deck_heap_and_settling(s, p, seed) + deck_vibration(s, p, mesh_ids) + "label unsettled\n";
   // The restart brings the particles with their contact histories (walls included).
   return deck_header(s) + "\n# The settled heap: a copy of a settled state's " + settled_restart_file + ".\nread_restart " +
          start_restart_file + "\n" + deck_physics(s, d, p.time_step_s, mesh_ids, p) + deck_probes(p) +

@@ -99,6 +99,8 @@ LogFacts read_log(const fs::path& file) {
     } else if (std::regex_search(s, m, settled)) {
       facts.settle_time_s = std::stod(m[1]);
       facts.settle_ke_ratio = std::stod(m[2]);
+    } else if (s == "vibcon_unsettled") {
+      facts.unsettled = true;
     } else if (std::regex_search(s, m, memory)) {
       facts.memory_per_rank_mb = std::max(facts.memory_per_rank_mb, std::stod(m[1]));
     }
@@ -206,6 +208,14 @@ nlohmann::json read_case(const fs::path& dir) {
   const int transient = settings.value("transient_periods", 2);
 
   const LogFacts log = read_log(dir / log_file);
+  if (log.unsettled) {
+    // The embedded engine's words (dem/preparation.cpp), so a campaign reads the same either way.
+    std::ostringstream msg;
+    msg << "the bed did not settle within " << settings.value("settle_max_time_s", 0.0)
+        << " s: mean kinetic energy per particle is " << log.settle_ke_ratio << " m g d, the threshold "
+        << settings.value("settle_ke_ratio", 0.0) << " (raise --settle-max-time-s or --settle-ke-ratio)";
+    throw std::runtime_error(msg.str());
+  }
   if (log.loop_steps != p.vibration_steps)
     throw std::runtime_error("LIGGGHTS log " + (dir / log_file).string() + ": the vibration run did not complete (" +
                              (log.loop_steps < 0 ? std::string("no finished run") : "last run " + std::to_string(log.loop_steps) + " steps") +

@@ -29,6 +29,7 @@ struct LogFacts {
   std::int64_t loop_steps = -1;  // -1: no completed run in the log
   int ranks = 0;
   double settle_time_s = 0.0, settle_ke_ratio = 0.0;
+  bool unsettled = false;  // the heap missed the settling criterion, and the deck stopped
   double memory_per_rank_mb = 0.0;
   std::string version;  // "LIGGGHTS-PUBLIC 3.8.0", from the banner; "" when absent
 };

@@ -41,6 +41,7 @@ seed = 1
 hopper_radius_mm = 2.8
 hopper_max_height_mm = 10.0
 settle_max_time_s = 0.005
+settle_ke_ratio = 1.0
 transient_periods = 0
 duration_s = 0.025
 output_interval_s = 0.00125

@@ -1,6 +1,7 @@
 // The LIGGGHTS engine end to end: a tiny case runs through mpirun and is read back into a result
 // whose particle count and vibrated time are the deck's; a second case started from its settled
-// heap does not settle and starts from exactly that heap; a sphere dropped on the floor rebounds
+// heap does not settle and starts from exactly that heap; a heap that does not settle is not
+// vibrated; a sphere dropped on the floor rebounds
 // with the restitution of the embedded engine (within 5%). Where LIGGGHTS is not installed each
 // test prints "SKIPPED: LIGGGHTS not installed" and CTest reports it as skipped.
 #include <catch2/catch.hpp>
@@ -62,6 +63,7 @@ TEST_CASE("a tiny LIGGGHTS case runs and reads back with the deck's particle cou
   d.hopper_radius_m = 2.8e-3;
   d.hopper_max_height_m = 10e-3;
   d.settle_max_time_s = 0.005;
+  d.settle_ke_ratio = 1.0;  // 5 ms is not enough to come to rest; enough to test the engine
   d.transient_periods = 0;
   RunOptions o;
   o.output_dir = fresh_dir("tiny").string();
@@ -138,6 +140,22 @@ TEST_CASE("a tiny LIGGGHTS case runs and reads back with the deck's particle cou
   CHECK_FALSE(fs::exists(wrong.output_dir));
   fs::remove_all(o.output_dir);
   fs::remove_all(again.output_dir);
+}
+
+TEST_CASE("a heap that misses the settling criterion is not vibrated, as in the embedded engine", "[dem][liggghts]") {
+  if (!liggghts_available()) return;
+  DemSettings d;
+  d.hopper_radius_m = 2.8e-3;
+  d.hopper_max_height_m = 10e-3;
+  d.settle_max_time_s = 0.005;  // 5 ms of falling is far from a kinetic energy of 1e-5 m g d
+  RunOptions o;
+  o.output_dir = fresh_dir("unsettled").string();
+  o.duration_s = 0.025;
+  lg::write_case(tiny_scenario(), d, o);
+  lg::run_case(o.output_dir, 2, lg::find_toolchain());
+  CHECK_THROWS_WITH(lg::read_case(o.output_dir), Catch::Contains("the bed did not settle within 0.005 s"));
+  CHECK_FALSE(fs::exists(fs::path(o.output_dir) / lg::dump_folder / "vib_0.txt"));
+  fs::remove_all(o.output_dir);
 }
 
 TEST_CASE("a truncated dump and a missing log are clear failures", "[dem][liggghts]") {
