@@ -1,34 +1,48 @@
 #!/usr/bin/env bash
-# The paper's scene (1500 particles, 40 Hz, 5 deg) through both DEM engines on the same cores:
-# v_c and particle-steps per second side by side, for A = 0.2 and 0.4 mm.
-# Usage: bench/liggghts/compare_engines.sh [vibcon] [work-dir] [duration-s] [settle-max-s] [settle-ke-ratio]
-# Both engines get the same vibration time and the same settling limit; the embedded engine
-# settles once and vibrates that heap at both amplitudes, LIGGGHTS settles in each case.
+# The paper's scene (1500 particles, 40 Hz, 5 deg) through both DEM engines on the same 2 cores
+# (embedded: 2 OpenMP threads; LIGGGHTS: 2 MPI ranks): v_c with its period-to-period spread,
+# the flow state and particle-steps per second, side by side, for A = 0.2 and 0.4 mm.
+# Every run is a point of a campaign cached in <work-dir>/cache, so an interrupted script loses
+# at most the run in progress: run it again with the same arguments and it goes on. Each engine
+# settles its heap once, in a short run of the same design, and both measured runs start from
+# that heap, so their wall time is the vibration's alone.
+# Usage: bench/liggghts/compare_engines.sh [vibcon] [work-dir] [duration-s] [design.toml]
 set -euo pipefail
 vibcon=${1:-build/cli/vibcon}
 work=${2:-/tmp/vibcon-compare-engines}
-duration=${3:-0.05}
-settle=${4:-0.1}
-ke_ratio=${5:-0.05}
-common=(--frequency-hz 40 --incline-deg 5 --particles 1500 --duration-s "$duration"
-        --settle-max-time-s "$settle" --settle-ke-ratio "$ke_ratio" --transient-periods 0 --output-interval-s 0.001 -q)
-rm -rf "$work" && mkdir -p "$work"
-# Interleaved, so that each finished pair is already a side-by-side figure.
-"$vibcon" dem "${common[@]}" --amplitude-mm 0.4 --threads 2 -o "$work/embedded-0.4"
-"$vibcon" dem "${common[@]}" --amplitude-mm 0.4 --engine liggghts --run --np 2 -o "$work/liggghts-0.4"
-"$vibcon" dem "${common[@]}" --amplitude-mm 0.2 --threads 2 -o "$work/embedded-0.2" \
-  --settled "$work/embedded-0.4/settled.bin"
-"$vibcon" dem "${common[@]}" --amplitude-mm 0.2 --engine liggghts --run --np 2 -o "$work/liggghts-0.2"
+duration=${3:-0.2}
+design=${4:-$(dirname "$0")/paper_scene.toml}
+mkdir -p "$work"
+sed "s/^duration_s = .*/duration_s = $duration/" "$design" > "$work/measure.toml"
+sed "s/^duration_s = .*/duration_s = 0.005/" "$design" > "$work/heap.toml"
+for engine in embedded liggghts; do
+  opts=(--engine "$engine" --cache "$work/cache")
+  if [ "$engine" = liggghts ]; then opts+=(--np 2); fi
+  "$vibcon" campaign "$work/heap.toml" "${opts[@]}" -o "$work/heap-$engine.json" -q
+  "$vibcon" campaign "$work/measure.toml" "${opts[@]}" -o "$work/$engine.json"
+  "$vibcon" campaign "$work/measure.toml" "${opts[@]}" -o "$work/$engine.json" --list > "$work/$engine.keys"
+done
 python3 - "$work" <<'PY'
 import json, sys
 work = sys.argv[1]
-print(f"{'engine':10} {'A_mm':>5} {'v_c_mm_s':>9} {'periods':>7} {'vib_time_s':>10} {'steps':>7} {'wall_s':>8} {'particle_steps_per_s':>21} {'cores':>5}")
+print("| engine | A [mm] | v_c [mm/s], mean +- sd of periods | v_c per period [mm/s] | state | vibrated [s] | steps | step [s] | wall [s] | particle-steps/s | cores |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 for engine in ("embedded", "liggghts"):
-    for a in ("0.2", "0.4"):
+    for line in open(f"{work}/{engine}.keys"):
+        point, key = line.split()[0], line.split()[2]
         try:
-            r = json.load(open(f"{work}/{engine}-{a}/result.json"))
+            r = json.load(open(f"{work}/cache/{key}/result.json"))
         except OSError:
+            try:
+                why = json.load(open(f"{work}/cache/{key}/failed.json"))["message"].splitlines()[0]
+            except OSError:
+                why = "not run"
+            print(f"| {engine} | {point} | {why} |")
             continue
-        print(f"{engine:10} {a:>5} {r['conveying_velocity_mm_s']:9.3f} {r['measured_periods']:7d} {r['vibrated_time_s']:10.4f} "
-              f"{r['steps']:7d} {r['wall_time_s']:8.1f} {r['particle_steps_per_s']:21.3e} {r['threads']:5d}")
+        a = r["scenario"]["drive"]["amplitude_mm"]
+        periods = ", ".join(f"{v:+.2f}" for v in r["period_conveying_velocity_mm_s"])
+        print(f"| {engine} | {a:g} | {r['conveying_velocity_mm_s']:+.3f} +- {r['conveying_velocity_stddev_mm_s']:.3f} "
+              f"({r['measured_periods']} periods, {r['transient_periods_skipped']} skipped) | {periods} | {r['flow_state']} | "
+              f"{r['vibrated_time_s']:.4f} | {r['steps']} | {r['time_step_s']:.4e} | {r['wall_time_s']:.1f} | "
+              f"{r['particle_steps_per_s']:.3e} | {r['threads']} |")
 PY
