@@ -1,8 +1,13 @@
 // mpirun of a LIGGGHTS case.
 #include "dem/liggghts/runner.hpp"
 
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 
 #include <cstdio>
 #include <cstdlib>
@@ -85,6 +90,58 @@ std::string liggghts_version(const Toolchain& tools) {
   return v;
 }
 
+namespace {
+
+volatile std::sig_atomic_t interrupted_by = 0;  // the signal that asked vibcon to stop
+volatile pid_t running_group = 0;               // process group of the mpirun in progress
+
+extern "C" void pass_on_interrupt(int sig) {
+  interrupted_by = sig;
+  if (running_group > 0) kill(-running_group, sig);
+}
+
+// Runs the shell command in its own process group and waits for it. A SIGINT or SIGTERM to
+// vibcon (Ctrl-C, a scheduler) is passed on to mpirun once, vibcon waits until LIGGGHTS has
+// stopped (it winds down for a few seconds), then stops by that signal itself: the run is
+// neither finished nor failed, and a restarted campaign runs it again. (std::system would
+// ignore the signal while waiting, report the stopped mpirun as a failed run and go on.)
+int run_interruptibly(const std::string& cmd) {
+  struct sigaction pass {}, old_int {}, old_term {};
+  pass.sa_handler = pass_on_interrupt;
+  sigemptyset(&pass.sa_mask);
+  sigaction(SIGINT, nullptr, &old_int);
+  sigaction(SIGTERM, nullptr, &old_term);
+  // A signal the caller ignores (a background job of a script) stays ignored.
+  if (old_int.sa_handler != SIG_IGN) sigaction(SIGINT, &pass, nullptr);
+  if (old_term.sa_handler != SIG_IGN) sigaction(SIGTERM, &pass, nullptr);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, "/bin/sh", nullptr, &attr, const_cast<char**>(argv), environ);
+  posix_spawnattr_destroy(&attr);
+  int status = 0;
+  if (err == 0) {
+    running_group = pid;
+    if (interrupted_by) kill(-pid, interrupted_by);  // asked to stop while it was being started
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    running_group = 0;
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  if (err != 0) throw std::runtime_error("cannot start /bin/sh for mpirun: " + std::string(std::strerror(err)));
+  if (const int sig = interrupted_by) {
+    interrupted_by = 0;
+    std::raise(sig);  // with the caller's own handling of it restored: by default, vibcon stops
+  }
+  return status;
+}
+
+}  // namespace
+
 void run_case(const fs::path& case_dir, int ranks, const Toolchain& tools) {
   if (ranks < 1) throw std::runtime_error("--np must be >= 1");
   if (!fs::exists(case_dir / deck_file))
@@ -94,9 +151,9 @@ void run_case(const fs::path& case_dir, int ranks, const Toolchain& tools) {
   if (geteuid() == 0) cmd += " --allow-run-as-root";
   if (static_cast<unsigned>(ranks) > std::max(1u, std::thread::hardware_concurrency())) cmd += " --oversubscribe";
   cmd += " -np " + std::to_string(ranks) + ' ' + quoted(tools.liggghts) + " -echo none -in " + deck_file + " -log " +
-         log_file + " > " + stdout_file + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  const int code = status == -1 ? -1 : (WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+         log_file + " < /dev/null > " + stdout_file + " 2>&1";
+  const int status = run_interruptibly(cmd);
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   if (code != 0) {
     std::string tail = file_tail(case_dir / stdout_file, 20);
     if (tail.empty()) tail = file_tail(case_dir / log_file, 20);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A campaign through LIGGGHTS, end to end: a tiny design (two drives of one 300-sphere heap, two
-# drive periods each) is killed while LIGGGHTS runs its second point; the restart redoes none of
+# drive periods each) is interrupted while LIGGGHTS runs its second point; the restart redoes none of
 # the finished runs, the second run starts from the first one's settled heap without settling,
 # and the dataset goes through `calibrate` and `verify` unchanged. Exits 77 (skipped) with
 # "SKIPPED: LIGGGHTS not installed" where LIGGGHTS or mpirun is missing.
@@ -54,30 +54,38 @@ role = "verify"
 points = [{amplitude_mm = 0.3}]
 TOML
 
-# Stands in for mpirun: counts the runs, kills the campaign at run KILL_AT (as a user or a
-# scheduler would), else hands over to the real mpirun.
+# Stands in for mpirun: counts the runs; at run KILL_AT starts LIGGGHTS and then presses Ctrl-C
+# (SIGINT to the campaign's process group, as a terminal does); else hands over to the real mpirun.
 cat > "$work/mpirun" <<SH
 #!/bin/sh
 n=\$(cat "$work/mpirun-calls" 2>/dev/null || echo 0)
 n=\$((n + 1))
 echo \$n > "$work/mpirun-calls"
-if [ "\$n" = "\${KILL_AT:-0}" ]; then kill -9 "\$(cat "$work/campaign.pid")"; exit 137; fi
+if [ "\$n" = "\${KILL_AT:-0}" ]; then (sleep 0.5; kill -INT -\$(cat "$work/campaign.pid")) & fi
 exec "$real_mpirun" "\$@"
 SH
 chmod +x "$work/mpirun"
 export VIBCON_MPIRUN="$work/mpirun"
 campaign=(campaign "$work/tiny-campaign.toml" --engine liggghts --np 2 --cache "$work/cache" -o "$work/d.json")
 
-# 1. Killed while LIGGGHTS runs the second point.
+# 1. Interrupted (Ctrl-C) while LIGGGHTS runs the second point: the campaign stops there once
+#    LIGGGHTS has stopped, and the point is not recorded as failed.
 (
   cd "$work" || exit 1
+  set -m  # job control, as at a terminal: the campaign gets its own process group and SIGINT
   KILL_AT=2 "$vibcon" "${campaign[@]}" > "$work/first.out" 2>&1 &
   echo $! > "$work/campaign.pid"
   wait $!
 ) 2>/dev/null; rc=$?
-[ "$rc" -eq 137 ] || fail "the killed campaign ended with rc=$rc, not 137: $(cat "$work/first.out")"
-grep -q "\[1/2\] fit-01  *ran" "$work/first.out" || fail "the first point did not finish before the kill: $(cat "$work/first.out")"
-[ -e "$work/d.json" ] && fail "a killed campaign wrote its dataset"
+[ "$rc" -eq 130 ] || fail "the interrupted campaign ended with rc=$rc, not 130 (SIGINT): $(cat "$work/first.out")"
+grep -q "\[1/2\] fit-01  *ran" "$work/first.out" || fail "the first point did not finish before the interruption: $(cat "$work/first.out")"
+grep -q "\[2/2\]" "$work/first.out" && fail "the campaign went on after the interruption: $(cat "$work/first.out")"
+[ -e "$work/d.json" ] && fail "an interrupted campaign wrote its dataset"
+ls "$work"/cache/*/failed.json >/dev/null 2>&1 && fail "the interrupted run was recorded as failed"
+sleep 1
+for pid in $(pgrep -f "liggghts -echo none -in in.vibcon"); do
+  case $(readlink "/proc/$pid/cwd") in "$work"*) fail "LIGGGHTS (pid $pid) still runs after the interruption";; esac
+done
 
 # 2. The restart: one LIGGGHTS run (the interrupted point), the finished one read from the cache.
 rm -f "$work/mpirun-calls"
@@ -88,8 +96,9 @@ grep -q "\[1/2\] fit-01  *cached" <<<"$out" || fail "the finished point was not 
 grep -q "\[2/2\] held-01  *ran" <<<"$out" || fail "the interrupted point was not run again: $out"
 
 # 3. The second point started from the first one's settled heap and did not settle.
-key1=$(cd "$work" && "$vibcon" "${campaign[@]}" --list | awk '$1 == "fit-01" {print $3}')
-key2=$(cd "$work" && "$vibcon" "${campaign[@]}" --list | awk '$1 == "held-01" {print $3}')
+keys=$(cd "$work" && "$vibcon" "${campaign[@]}" --list)
+key1=$(awk '$1 == "fit-01" {print $3}' <<<"$keys")
+key2=$(awk '$1 == "held-01" {print $3}' <<<"$keys")
 grep -q "vibcon_settled" "$work/cache/$key1/liggghts/log.liggghts" || fail "the first run did not settle its heap"
 grep -q "vibcon_settled" "$work/cache/$key2/liggghts/log.liggghts" && fail "the second run settled again"
 grep -q "^read_restart start.restart" "$work/cache/$key2/liggghts/in.vibcon" || fail "the second deck does not read the settled heap"
