@@ -98,17 +98,27 @@ void DemSystem::compute_forces(double history_dt) {
   const double lx = box_.length_x, ly = box_.length_y;
   const ContactConstants pp = pp_, pw = pw_;
 
-  // Pair contacts: each pair writes only its own slots.
+  // Pair contacts: each pair writes only its own slots. Raw pointers captured by value, so
+  // that stores through one array do not force reloads of every other array's base.
   double t0 = omp_get_wtime();
   std::atomic<long> bad_pair{none};
-  parallel_for(n, threads_, [&](long i) {
-    const V3 xi_pos{p.x[i], p.y[i], p.z[i]};
-    const V3 vi{p.vx[i], p.vy[i], p.vz[i]};
-    const V3 wi{p.wx[i], p.wy[i], p.wz[i]};
-    const double ri = p.radius[i], mi = p.mass[i], inv_ii = p.inv_inertia[i];
-    for (std::int32_t c = pairs_.offset[i]; c < pairs_.offset[i + 1]; ++c) {
-      const std::int32_t j = pairs_.partner[c];
-      V3 dvec{xi_pos.x - p.x[j], xi_pos.y - p.y[j], xi_pos.z - p.z[j]};
+  const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
+  const double *vx = p.vx.data(), *vy = p.vy.data(), *vz = p.vz.data();
+  const double *wx = p.wx.data(), *wy = p.wy.data(), *wz = p.wz.data();
+  const double *radius = p.radius.data(), *mass = p.mass.data(), *inv_inertia = p.inv_inertia.data();
+  const std::int32_t *offset = pairs_.offset.data(), *partner = pairs_.partner.data();
+  V3* history = pairs_.xi.data();
+  V3 *pair_force = pair_force_.data(), *pair_torque_i = pair_torque_i_.data(),
+     *pair_torque_j = pair_torque_j_.data();
+  double* pair_normal = pair_normal_.data();
+  parallel_for(n, threads_, [=, &bad_pair](long i) {
+    const V3 xi_pos{x[i], y[i], z[i]};
+    const V3 vi{vx[i], vy[i], vz[i]};
+    const V3 wi{wx[i], wy[i], wz[i]};
+    const double ri = radius[i], mi = mass[i], inv_ii = inv_inertia[i];
+    for (std::int32_t c = offset[i]; c < offset[i + 1]; ++c) {
+      const std::int32_t j = partner[c];
+      V3 dvec{xi_pos.x - x[j], xi_pos.y - y[j], xi_pos.z - z[j]};
       if (per_x) {
         if (dvec.x > 0.5 * lx) dvec.x -= lx;
         else if (dvec.x < -0.5 * lx) dvec.x += lx;
@@ -117,29 +127,29 @@ void DemSystem::compute_forces(double history_dt) {
         if (dvec.y > 0.5 * ly) dvec.y -= ly;
         else if (dvec.y < -0.5 * ly) dvec.y += ly;
       }
-      const double rj = p.radius[j];
+      const double rj = radius[j];
       const double rs = ri + rj;
       const double d2 = norm2(dvec);
       if (d2 >= rs * rs) {
-        pairs_.xi[c] = V3{};  // the contact ended: its history is reset
-        pair_force_[c] = pair_torque_i_[c] = pair_torque_j_[c] = V3{};
-        pair_normal_[c] = 0.0;
+        history[c] = V3{};  // the contact ended: its history is reset
+        pair_force[c] = pair_torque_i[c] = pair_torque_j[c] = V3{};
+        pair_normal[c] = 0.0;
         continue;
       }
       const double d = std::sqrt(d2);
       const V3 nrm = (1.0 / d) * dvec;
       const double delta = rs - d;
       if (delta > max_frac * std::min(ri, rj)) flag_min(bad_pair, c);
-      const double mj = p.mass[j];
+      const double mj = mass[j];
       const double r_eff = ri * rj / rs;
       const double m_eff = mi * mj / (mi + mj);
-      const V3 wj{p.wx[j], p.wy[j], p.wz[j]};
-      const V3 v_rel = vi - V3{p.vx[j], p.vy[j], p.vz[j]} - cross(ri * wi + rj * wj, nrm);
-      const ContactForce cf = hertz_mindlin(pp, r_eff, m_eff, delta, nrm, v_rel, pairs_.xi[c], history_dt);
+      const V3 wj{wx[j], wy[j], wz[j]};
+      const V3 v_rel = vi - V3{vx[j], vy[j], vz[j]} - cross(ri * wi + rj * wj, nrm);
+      const ContactForce cf = hertz_mindlin(pp, r_eff, m_eff, delta, nrm, v_rel, history[c], history_dt);
       const V3 arm = cross(nrm, cf.force);
       V3 ti = -ri * arm, tj = -rj * arm;
       if (pp.rolling > 0.0) {
-        const double inv_ij = p.inv_inertia[j];
+        const double inv_ij = inv_inertia[j];
         if (relative_spin) {
           const V3 tr = rolling_torque(pp.rolling, cf.normal, ri, wi - wj, ri * inv_ii + rj * inv_ij, dt);
           ti += tr;
@@ -149,10 +159,10 @@ void DemSystem::compute_forces(double history_dt) {
           tj += rolling_torque(pp.rolling, cf.normal, rj, wj, rj * inv_ij, dt);
         }
       }
-      pair_force_[c] = cf.force;
-      pair_torque_i_[c] = ti;
-      pair_torque_j_[c] = tj;
-      pair_normal_[c] = cf.normal;
+      pair_force[c] = cf.force;
+      pair_torque_i[c] = ti;
+      pair_torque_j[c] = tj;
+      pair_normal[c] = cf.normal;
     }
   });
   double t1 = omp_get_wtime();
@@ -160,13 +170,17 @@ void DemSystem::compute_forces(double history_dt) {
 
   // Wall contacts, per particle, with the history matched by wall feature.
   std::atomic<long> bad_wall{none}, degenerate{none};
-  parallel_for(n, threads_, [&](long k) {
-    const double r = p.radius[k];
-    const V3 q{p.x[k] - X, p.y[k], p.z[k] - Z};
+  std::int64_t* wall_key = p.wall_key.data();
+  V3* wall_xi = p.wall_xi.data();
+  V3 *wall_force = wall_force_.data(), *wall_torque = wall_torque_.data();
+  const TroughWalls& walls = walls_;
+  parallel_for(n, threads_, [=, &bad_wall, &degenerate, &walls](long k) {
+    const double r = radius[k];
+    const V3 q{x[k] - X, y[k], z[k] - Z};
+    std::int64_t* keys = &wall_key[k * max_wall_contacts];
+    V3* xis = &wall_xi[k * max_wall_contacts];
     WallContact wc[max_wall_contacts];
-    const int m = walls_.contacts(q, r, wc, max_wall_contacts);
-    std::int64_t* keys = &p.wall_key[k * max_wall_contacts];
-    V3* xis = &p.wall_xi[k * max_wall_contacts];
+    const int m = walls.clear_of_walls(q, r) ? 0 : walls.contacts(q, r, wc, max_wall_contacts);
     if (m == 0) {
       // Most particles touch no wall: clear a stale history once and skip the rest.
       if (keys[0] != -1)
@@ -174,7 +188,7 @@ void DemSystem::compute_forces(double history_dt) {
           keys[s] = -1;
           xis[s] = V3{};
         }
-      wall_force_[k] = wall_torque_[k] = V3{};
+      wall_force[k] = wall_torque[k] = V3{};
       return;
     }
     if (m > max_wall_contacts) {
@@ -184,7 +198,7 @@ void DemSystem::compute_forces(double history_dt) {
     std::int64_t new_keys[max_wall_contacts];
     V3 new_xi[max_wall_contacts];
     V3 f{}, tq{};
-    const V3 v{p.vx[k], p.vy[k], p.vz[k]}, w{p.wx[k], p.wy[k], p.wz[k]};
+    const V3 v{vx[k], vy[k], vz[k]}, w{wx[k], wy[k], wz[k]};
     for (int a = 0; a < m; ++a) {
       V3 xi{};
       for (int s = 0; s < max_wall_contacts && keys[s] != -1; ++s)
@@ -192,10 +206,10 @@ void DemSystem::compute_forces(double history_dt) {
       if (wc[a].overlap > max_frac * r) flag_min(bad_wall, k);
       const V3 nrm = wc[a].normal;
       const V3 v_rel = v - wall_v - r * cross(w, nrm);
-      const ContactForce cf = hertz_mindlin(pw, r, p.mass[k], wc[a].overlap, nrm, v_rel, xi, history_dt);
+      const ContactForce cf = hertz_mindlin(pw, r, mass[k], wc[a].overlap, nrm, v_rel, xi, history_dt);
       f += cf.force;
       tq += -r * cross(nrm, cf.force);
-      tq += rolling_torque(pw.rolling, cf.normal, r, w, r * p.inv_inertia[k], dt);
+      tq += rolling_torque(pw.rolling, cf.normal, r, w, r * inv_inertia[k], dt);
       new_keys[a] = wc[a].key;
       new_xi[a] = xi;
     }
@@ -204,8 +218,8 @@ void DemSystem::compute_forces(double history_dt) {
       keys[s] = s < m ? new_keys[s] : -1;
       xis[s] = s < m ? new_xi[s] : V3{};
     }
-    wall_force_[k] = f;
-    wall_torque_[k] = tq;
+    wall_force[k] = f;
+    wall_torque[k] = tq;
   });
   double t2 = omp_get_wtime();
   times_.walls += t2 - t1;
@@ -228,45 +242,56 @@ void DemSystem::compute_forces(double history_dt) {
   }
 }
 
-void DemSystem::step() {
+// The first half kick and the drift, with the checks for escapes and discharges.
+DemSystem::DriftOutcome DemSystem::kick_and_drift() {
   Particles& p = particles_;
   const long n = static_cast<long>(p.size());
   const double dt = dt_, half = 0.5 * dt_;
   const V3 g = gravity_;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-
   // Kick (half) and drift, with the checks for escapes and discharges.
   double t0 = omp_get_wtime();
-  ++steps_;
   const double t = time();
   const double X = trough_x(t), Z = trough_z(t);
   const bool per = settings_.periodic;
   const double hl = walls_.half_length_m(), hw = walls_.half_width_m(), ceiling = ceiling_m_;
   std::atomic<int> moved{0}, leaving{0};
   std::atomic<long> bad{none};
-  parallel_for(n, threads_, [&](long i) {
-    const double im = p.inv_mass[i], ii = p.inv_inertia[i];
-    p.vx[i] += half * (p.fx[i] * im + g.x);
-    p.vy[i] += half * (p.fy[i] * im + g.y);
-    p.vz[i] += half * (p.fz[i] * im + g.z);
-    p.wx[i] += half * p.tx[i] * ii;
-    p.wy[i] += half * p.ty[i] * ii;
-    p.wz[i] += half * p.tz[i] * ii;
-    p.x[i] += dt * p.vx[i];
-    p.y[i] += dt * p.vy[i];
-    p.z[i] += dt * p.vz[i];
-    const double ddx = p.x[i] - p.ref_x[i], ddy = p.y[i] - p.ref_y[i], ddz = p.z[i] - p.ref_z[i];
+  // Raw pointers captured by value: the compiler need not reload each array's base after
+  // every store, which it must do through the vectors (they could alias).
+  double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
+  double *vx = p.vx.data(), *vy = p.vy.data(), *vz = p.vz.data();
+  double *wx = p.wx.data(), *wy = p.wy.data(), *wz = p.wz.data();
+  const double *fx = p.fx.data(), *fy = p.fy.data(), *fz = p.fz.data();
+  const double *tx = p.tx.data(), *ty = p.ty.data(), *tz = p.tz.data();
+  const double *inv_mass = p.inv_mass.data(), *inv_inertia = p.inv_inertia.data();
+  const double *ref_x = p.ref_x.data(), *ref_y = p.ref_y.data(), *ref_z = p.ref_z.data();
+  const double* radius = p.radius.data();
+  char* leaving_flag = leaving_.data();
+  const TroughWalls& walls = walls_;
+  parallel_for(n, threads_, [=, &moved, &leaving, &bad, &walls](long i) {
+    const double im = inv_mass[i], ii = inv_inertia[i];
+    vx[i] += half * (fx[i] * im + g.x);
+    vy[i] += half * (fy[i] * im + g.y);
+    vz[i] += half * (fz[i] * im + g.z);
+    wx[i] += half * tx[i] * ii;
+    wy[i] += half * ty[i] * ii;
+    wz[i] += half * tz[i] * ii;
+    x[i] += dt * vx[i];
+    y[i] += dt * vy[i];
+    z[i] += dt * vz[i];
+    const double ddx = x[i] - ref_x[i], ddy = y[i] - ref_y[i], ddz = z[i] - ref_z[i];
     if (ddx * ddx + ddy * ddy + ddz * ddz > limit2) moved.store(1, std::memory_order_relaxed);
-    const double xl = p.x[i] - X, zl = p.z[i] - Z, r2 = 2.0 * p.radius[i];
-    if (walls_.discharged(xl)) {
-      leaving_[i] = 1;
+    const double xl = x[i] - X, zl = z[i] - Z, r2 = 2.0 * radius[i];
+    if (walls.discharged(xl)) {
+      leaving_flag[i] = 1;
       leaving.store(1, std::memory_order_relaxed);
       return;
     }
     // NaN fails every comparison, so "not inside" catches it too.
     const bool inside_z = zl >= -r2 && zl <= ceiling;
-    const bool inside_xy = per || (std::abs(xl) <= hl + r2 && std::abs(p.y[i]) <= hw + r2);
-    const bool finite = std::isfinite(p.vx[i] + p.vy[i] + p.vz[i] + p.wx[i] + p.wy[i] + p.wz[i]);
+    const bool inside_xy = per || (std::abs(xl) <= hl + r2 && std::abs(y[i]) <= hw + r2);
+    const bool finite = std::isfinite(vx[i] + vy[i] + vz[i] + wx[i] + wy[i] + wz[i]);
     if (!(inside_z && inside_xy && finite)) flag_min(bad, i);
   });
   if (bad != none) {
@@ -279,50 +304,73 @@ void DemSystem::step() {
   double t1 = omp_get_wtime();
   times_.integration += t1 - t0;
 
-  if (leaving) {
+  return {leaving != 0, moved != 0};
+}
+
+void DemSystem::step() {
+  ++steps_;
+  const DriftOutcome drift = kick_and_drift();
+  const long n = static_cast<long>(particles_.size());
+  if (drift.leaving) {
     std::vector<char> keep(n, 1);
     for (long i = 0; i < n; ++i) {
       if (!leaving_[i]) continue;
       keep[i] = 0;
       ++discharged_count_;
-      discharged_mass_ += p.mass[i];
+      discharged_mass_ += particles_.mass[i];
     }
     rebuild(&keep);
-  } else if (moved) {
+  } else if (drift.moved) {
     rebuild(nullptr);
   }
+  compute_forces(dt_);
+  gather_and_kick();
+}
 
-  compute_forces(dt);
-
-  // Gather each particle's contacts in canonical order, then the second half kick.
+// Each particle's contacts gathered in canonical order (so the sum does not depend on the
+// thread partition), then the second half kick.
+void DemSystem::gather_and_kick() {
+  Particles& p = particles_;
+  const double half = 0.5 * dt_;
+  const V3 g = gravity_;
   double t2 = omp_get_wtime();
   const long m = static_cast<long>(p.size());
-  parallel_for(m, threads_, [&](long k) {
+  double *vx = p.vx.data(), *vy = p.vy.data(), *vz = p.vz.data();
+  double *wx = p.wx.data(), *wy = p.wy.data(), *wz = p.wz.data();
+  double *fx = p.fx.data(), *fy = p.fy.data(), *fz = p.fz.data();
+  double *tx = p.tx.data(), *ty = p.ty.data(), *tz = p.tz.data();
+  const double *inv_mass = p.inv_mass.data(), *inv_inertia = p.inv_inertia.data();
+  const std::int32_t *offset = pairs_.offset.data(), *t_offset = pairs_.t_offset.data(),
+                     *t_pair = pairs_.t_pair.data();
+  const V3 *pair_force = pair_force_.data(), *pair_torque_i = pair_torque_i_.data(),
+           *pair_torque_j = pair_torque_j_.data();
+  const V3 *wall_force = wall_force_.data(), *wall_torque = wall_torque_.data();
+  parallel_for(m, threads_, [=](long k) {
     V3 f{}, tq{};
-    for (std::int32_t c = pairs_.offset[k]; c < pairs_.offset[k + 1]; ++c) {
-      f += pair_force_[c];
-      tq += pair_torque_i_[c];
+    for (std::int32_t c = offset[k]; c < offset[k + 1]; ++c) {
+      f += pair_force[c];
+      tq += pair_torque_i[c];
     }
-    for (std::int32_t s = pairs_.t_offset[k]; s < pairs_.t_offset[k + 1]; ++s) {
-      const std::int32_t c = pairs_.t_pair[s];
-      f -= pair_force_[c];
-      tq += pair_torque_j_[c];
+    for (std::int32_t s = t_offset[k]; s < t_offset[k + 1]; ++s) {
+      const std::int32_t c = t_pair[s];
+      f -= pair_force[c];
+      tq += pair_torque_j[c];
     }
-    f += wall_force_[k];
-    tq += wall_torque_[k];
-    p.fx[k] = f.x;
-    p.fy[k] = f.y;
-    p.fz[k] = f.z;
-    p.tx[k] = tq.x;
-    p.ty[k] = tq.y;
-    p.tz[k] = tq.z;
-    const double im = p.inv_mass[k], ii = p.inv_inertia[k];
-    p.vx[k] += half * (f.x * im + g.x);
-    p.vy[k] += half * (f.y * im + g.y);
-    p.vz[k] += half * (f.z * im + g.z);
-    p.wx[k] += half * tq.x * ii;
-    p.wy[k] += half * tq.y * ii;
-    p.wz[k] += half * tq.z * ii;
+    f += wall_force[k];
+    tq += wall_torque[k];
+    fx[k] = f.x;
+    fy[k] = f.y;
+    fz[k] = f.z;
+    tx[k] = tq.x;
+    ty[k] = tq.y;
+    tz[k] = tq.z;
+    const double im = inv_mass[k], ii = inv_inertia[k];
+    vx[k] += half * (f.x * im + g.x);
+    vy[k] += half * (f.y * im + g.y);
+    vz[k] += half * (f.z * im + g.z);
+    wx[k] += half * tq.x * ii;
+    wy[k] += half * tq.y * ii;
+    wz[k] += half * tq.z * ii;
   });
   times_.integration += omp_get_wtime() - t2;
 }

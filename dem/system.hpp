@@ -92,8 +92,14 @@ class DemSystem {
   void restore(const Counters& c, PairList pairs);
 
  private:
+  struct DriftOutcome {
+    bool leaving;  // some particle left through the discharge end
+    bool moved;    // some particle moved more than half the skin: the list must be rebuilt
+  };
+  DriftOutcome kick_and_drift();
   void rebuild(const std::vector<char>* keep);
   void compute_forces(double history_dt);
+  void gather_and_kick();
   [[noreturn]] void fail(std::size_t i, const std::string& what, const std::string& cause) const;
 
   Scenario scenario_;

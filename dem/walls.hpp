@@ -31,6 +31,18 @@ class TroughWalls {
   // (a count above capacity means the geometry is degenerate for this particle).
   int contacts(V3 q, double r, WallContact* out, int capacity) const;
 
+  // A cheap test that a sphere touches no wall: true for most particles of a bed (above the
+  // fin tips, away from the side and end walls and the cover), so the wall loop skips them
+  // without the per-face work. False only means "maybe": contacts() decides.
+  bool clear_of_walls(V3 q, double r) const {
+    const double floor_top = fins_.is_smooth() ? 0.0 : fin_height_;
+    if (q.z - r < floor_top) return false;
+    if (cover_height_ > 0.0 && q.z + r > cover_height_) return false;
+    if (periodic_) return true;
+    return q.y - r >= -half_width_ && q.y + r <= half_width_ && q.x - r >= -half_length_ &&
+           q.x + r <= half_length_;
+  }
+
   // True when a particle at local x has left through the open discharge end.
   bool discharged(double local_x) const { return discharge_open_ && local_x > half_length_; }
 
