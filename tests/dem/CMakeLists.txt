@@ -4,6 +4,7 @@ vibcon_add_test_suite(dem_tests
   incline_test.cpp
   run_test.cpp
   walls_test.cpp
+  output_test.cpp
   LIBS vibcon_dem)
 
 # The LIGGGHTS engine; its tests say "SKIPPED: LIGGGHTS not installed" where it is absent.
