@@ -28,6 +28,50 @@ void parallel_for(long n, int threads, Body&& body) {
   for (long i = 0; i < n; ++i) body(i);
 }
 
+// The same static partition, handing each thread one contiguous block [begin, end): plain
+// loops over a block vectorise where a per-index body cannot.
+template <class Body>
+void parallel_blocks(long n, int threads, Body&& body) {
+  if (threads <= 1) {
+    body(0L, n);
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  {
+    const long t = omp_get_thread_num(), nt = omp_get_num_threads();
+    body(n * t / nt, n * (t + 1) / nt);
+  }
+}
+
+// v += dt/2 (F/m + g), w += dt/2 T/I over [begin, end): both halves of the kick. Restrict
+// parameters tell the compiler the arrays never alias, so the loop vectorises.
+void half_kick(long begin, long end, double half, double gx, double gy, double gz,
+               double* __restrict vx, double* __restrict vy, double* __restrict vz,
+               double* __restrict wx, double* __restrict wy, double* __restrict wz,
+               const double* __restrict fx, const double* __restrict fy, const double* __restrict fz,
+               const double* __restrict tx, const double* __restrict ty, const double* __restrict tz,
+               const double* __restrict inv_mass, const double* __restrict inv_inertia) {
+  for (long i = begin; i < end; ++i) {
+    const double im = inv_mass[i], ii = inv_inertia[i];
+    vx[i] += half * (fx[i] * im + gx);
+    vy[i] += half * (fy[i] * im + gy);
+    vz[i] += half * (fz[i] * im + gz);
+    wx[i] += half * tx[i] * ii;
+    wy[i] += half * ty[i] * ii;
+    wz[i] += half * tz[i] * ii;
+  }
+}
+
+void drift(long begin, long end, double dt, double* __restrict x, double* __restrict y,
+           double* __restrict z, const double* __restrict vx, const double* __restrict vy,
+           const double* __restrict vz) {
+  for (long i = begin; i < end; ++i) {
+    x[i] += dt * vx[i];
+    y[i] += dt * vy[i];
+    z[i] += dt * vz[i];
+  }
+}
+
 // Keeps the smallest index flagged by any thread (flags are rare: blow-ups only).
 void flag_min(std::atomic<long>& slot, long value) {
   long cur = slot.load(std::memory_order_relaxed);
@@ -179,18 +223,21 @@ void DemSystem::compute_forces(double history_dt) {
     const V3 q{x[k] - X, y[k], z[k] - Z};
     std::int64_t* keys = &wall_key[k * max_wall_contacts];
     V3* xis = &wall_xi[k * max_wall_contacts];
-    WallContact wc[max_wall_contacts];
-    const int m = walls.clear_of_walls(q, r) ? 0 : walls.contacts(q, r, wc, max_wall_contacts);
-    if (m == 0) {
-      // Most particles touch no wall: clear a stale history once and skip the rest.
+    // Most particles touch no wall: clear a stale history once and skip the rest.
+    auto no_contact = [&] {
       if (keys[0] != -1)
         for (int s = 0; s < max_wall_contacts; ++s) {
           keys[s] = -1;
           xis[s] = V3{};
         }
       wall_force[k] = wall_torque[k] = V3{};
-      return;
-    }
+    };
+    // The cheap test first: the contact buffer below is zero-initialised, which for every
+    // particle would cost more than the test.
+    if (walls.clear_of_walls(q, r)) return no_contact();
+    WallContact wc[max_wall_contacts];
+    const int m = walls.contacts(q, r, wc, max_wall_contacts);
+    if (m == 0) return no_contact();
     if (m > max_wall_contacts) {
       flag_min(degenerate, k);
       return;
@@ -257,42 +304,67 @@ DemSystem::DriftOutcome DemSystem::kick_and_drift() {
   const double hl = walls_.half_length_m(), hw = walls_.half_width_m(), ceiling = ceiling_m_;
   std::atomic<int> moved{0}, leaving{0};
   std::atomic<long> bad{none};
-  // Raw pointers captured by value: the compiler need not reload each array's base after
-  // every store, which it must do through the vectors (they could alias).
-  double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
-  double *vx = p.vx.data(), *vy = p.vy.data(), *vz = p.vz.data();
-  double *wx = p.wx.data(), *wy = p.wy.data(), *wz = p.wz.data();
-  const double *fx = p.fx.data(), *fy = p.fy.data(), *fz = p.fz.data();
-  const double *tx = p.tx.data(), *ty = p.ty.data(), *tz = p.tz.data();
-  const double *inv_mass = p.inv_mass.data(), *inv_inertia = p.inv_inertia.data();
-  const double *ref_x = p.ref_x.data(), *ref_y = p.ref_y.data(), *ref_z = p.ref_z.data();
-  const double* radius = p.radius.data();
+  // Raw restrict pointers: the arrays never alias, and saying so lets the update loop
+  // vectorise; through the vectors the compiler must reload every base after each store.
+  double* __restrict x = p.x.data();
+  double* __restrict y = p.y.data();
+  double* __restrict z = p.z.data();
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict vz = p.vz.data();
+  double* __restrict wx = p.wx.data();
+  double* __restrict wy = p.wy.data();
+  double* __restrict wz = p.wz.data();
+  const double* __restrict fx = p.fx.data();
+  const double* __restrict fy = p.fy.data();
+  const double* __restrict fz = p.fz.data();
+  const double* __restrict tx = p.tx.data();
+  const double* __restrict ty = p.ty.data();
+  const double* __restrict tz = p.tz.data();
+  const double* __restrict inv_mass = p.inv_mass.data();
+  const double* __restrict inv_inertia = p.inv_inertia.data();
+  const double* __restrict ref_x = p.ref_x.data();
+  const double* __restrict ref_y = p.ref_y.data();
+  const double* __restrict ref_z = p.ref_z.data();
+  const double* __restrict radius = p.radius.data();
   char* leaving_flag = leaving_.data();
-  const TroughWalls& walls = walls_;
-  parallel_for(n, threads_, [=, &moved, &leaving, &bad, &walls](long i) {
-    const double im = inv_mass[i], ii = inv_inertia[i];
-    vx[i] += half * (fx[i] * im + g.x);
-    vy[i] += half * (fy[i] * im + g.y);
-    vz[i] += half * (fz[i] * im + g.z);
-    wx[i] += half * tx[i] * ii;
-    wy[i] += half * ty[i] * ii;
-    wz[i] += half * tz[i] * ii;
-    x[i] += dt * vx[i];
-    y[i] += dt * vy[i];
-    z[i] += dt * vz[i];
-    const double ddx = x[i] - ref_x[i], ddy = y[i] - ref_y[i], ddz = z[i] - ref_z[i];
-    if (ddx * ddx + ddy * ddy + ddz * ddz > limit2) moved.store(1, std::memory_order_relaxed);
-    const double xl = x[i] - X, zl = z[i] - Z, r2 = 2.0 * radius[i];
-    if (walls.discharged(xl)) {
-      leaving_flag[i] = 1;
-      leaving.store(1, std::memory_order_relaxed);
-      return;
+  const bool open_end = walls_.discharge_open();
+  parallel_blocks(n, threads_, [&](long begin, long end) {
+    half_kick(begin, end, half, g.x, g.y, g.z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz,
+              inv_mass, inv_inertia);
+    drift(begin, end, dt, x, y, z, vx, vy, vz);
+    // The checks as a branch-free sweep; the rare particle that fails one is found by a second
+    // sweep of this block only.
+    double max_d2 = 0.0;
+    bool any_leaving = false, any_bad = false;
+    for (long i = begin; i < end; ++i) {
+      const double ddx = x[i] - ref_x[i], ddy = y[i] - ref_y[i], ddz = z[i] - ref_z[i];
+      const double d2 = ddx * ddx + ddy * ddy + ddz * ddz;
+      max_d2 = d2 > max_d2 ? d2 : max_d2;
+      const double xl = x[i] - X, zl = z[i] - Z, r2 = 2.0 * radius[i];
+      // Bitwise & and | keep the sweep free of branches. NaN fails every comparison, so
+      // "not inside" catches it too.
+      const bool leave = open_end & (xl > hl);
+      const bool inside = (zl >= -r2) & (zl <= ceiling) &
+                          (per | ((std::abs(xl) <= hl + r2) & (std::abs(y[i]) <= hw + r2))) &
+                          std::isfinite(vx[i] + vy[i] + vz[i] + wx[i] + wy[i] + wz[i]);
+      any_leaving |= leave;
+      any_bad |= !leave & !inside;
     }
-    // NaN fails every comparison, so "not inside" catches it too.
-    const bool inside_z = zl >= -r2 && zl <= ceiling;
-    const bool inside_xy = per || (std::abs(xl) <= hl + r2 && std::abs(y[i]) <= hw + r2);
-    const bool finite = std::isfinite(vx[i] + vy[i] + vz[i] + wx[i] + wy[i] + wz[i]);
-    if (!(inside_z && inside_xy && finite)) flag_min(bad, i);
+    if (max_d2 > limit2) moved.store(1, std::memory_order_relaxed);
+    if (!any_leaving && !any_bad) return;
+    for (long i = begin; i < end; ++i) {
+      const double xl = x[i] - X, zl = z[i] - Z, r2 = 2.0 * radius[i];
+      if (open_end && xl > hl) {
+        leaving_flag[i] = 1;
+        leaving.store(1, std::memory_order_relaxed);
+        continue;
+      }
+      const bool inside = zl >= -r2 && zl <= ceiling &&
+                          (per || (std::abs(xl) <= hl + r2 && std::abs(y[i]) <= hw + r2)) &&
+                          std::isfinite(vx[i] + vy[i] + vz[i] + wx[i] + wy[i] + wz[i]);
+      if (!inside) flag_min(bad, i);
+    }
   });
   if (bad != none) {
     const auto i = static_cast<std::size_t>(bad.load());
@@ -335,42 +407,48 @@ void DemSystem::gather_and_kick() {
   const V3 g = gravity_;
   double t2 = omp_get_wtime();
   const long m = static_cast<long>(p.size());
-  double *vx = p.vx.data(), *vy = p.vy.data(), *vz = p.vz.data();
-  double *wx = p.wx.data(), *wy = p.wy.data(), *wz = p.wz.data();
-  double *fx = p.fx.data(), *fy = p.fy.data(), *fz = p.fz.data();
-  double *tx = p.tx.data(), *ty = p.ty.data(), *tz = p.tz.data();
-  const double *inv_mass = p.inv_mass.data(), *inv_inertia = p.inv_inertia.data();
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict vz = p.vz.data();
+  double* __restrict wx = p.wx.data();
+  double* __restrict wy = p.wy.data();
+  double* __restrict wz = p.wz.data();
+  double* __restrict fx = p.fx.data();
+  double* __restrict fy = p.fy.data();
+  double* __restrict fz = p.fz.data();
+  double* __restrict tx = p.tx.data();
+  double* __restrict ty = p.ty.data();
+  double* __restrict tz = p.tz.data();
+  const double* __restrict inv_mass = p.inv_mass.data();
+  const double* __restrict inv_inertia = p.inv_inertia.data();
   const std::int32_t *offset = pairs_.offset.data(), *t_offset = pairs_.t_offset.data(),
                      *t_pair = pairs_.t_pair.data();
   const V3 *pair_force = pair_force_.data(), *pair_torque_i = pair_torque_i_.data(),
            *pair_torque_j = pair_torque_j_.data();
   const V3 *wall_force = wall_force_.data(), *wall_torque = wall_torque_.data();
-  parallel_for(m, threads_, [=](long k) {
-    V3 f{}, tq{};
-    for (std::int32_t c = offset[k]; c < offset[k + 1]; ++c) {
-      f += pair_force[c];
-      tq += pair_torque_i[c];
+  parallel_blocks(m, threads_, [&](long begin, long end) {
+    for (long k = begin; k < end; ++k) {
+      V3 f{}, tq{};
+      for (std::int32_t c = offset[k]; c < offset[k + 1]; ++c) {
+        f += pair_force[c];
+        tq += pair_torque_i[c];
+      }
+      for (std::int32_t s = t_offset[k]; s < t_offset[k + 1]; ++s) {
+        const std::int32_t c = t_pair[s];
+        f -= pair_force[c];
+        tq += pair_torque_j[c];
+      }
+      f += wall_force[k];
+      tq += wall_torque[k];
+      fx[k] = f.x;
+      fy[k] = f.y;
+      fz[k] = f.z;
+      tx[k] = tq.x;
+      ty[k] = tq.y;
+      tz[k] = tq.z;
     }
-    for (std::int32_t s = t_offset[k]; s < t_offset[k + 1]; ++s) {
-      const std::int32_t c = t_pair[s];
-      f -= pair_force[c];
-      tq += pair_torque_j[c];
-    }
-    f += wall_force[k];
-    tq += wall_torque[k];
-    fx[k] = f.x;
-    fy[k] = f.y;
-    fz[k] = f.z;
-    tx[k] = tq.x;
-    ty[k] = tq.y;
-    tz[k] = tq.z;
-    const double im = inv_mass[k], ii = inv_inertia[k];
-    vx[k] += half * (f.x * im + g.x);
-    vy[k] += half * (f.y * im + g.y);
-    vz[k] += half * (f.z * im + g.z);
-    wx[k] += half * tq.x * ii;
-    wy[k] += half * tq.y * ii;
-    wz[k] += half * tq.z * ii;
+    half_kick(begin, end, half, g.x, g.y, g.z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz,
+              inv_mass, inv_inertia);
   });
   times_.integration += omp_get_wtime() - t2;
 }
