@@ -42,7 +42,11 @@ int TroughWalls::floor_contacts(V3 q, double r, WallContact* out, int n, int cap
     return n;
   }
   if (q.z - r >= fin_height_) return n;  // above every fin tip: no floor contact
-  const long k0 = static_cast<long>(std::floor(q.x / pitch_));
+  // floor() without the libm call (a baseline x86-64 build cannot inline it): truncate, then
+  // step down for negative non-integers. Equal to std::floor for every |q.x / p| < 2^63.
+  const double periods = q.x / pitch_;
+  long k0 = static_cast<long>(periods);
+  if (periods < static_cast<double>(k0)) --k0;
   const double u = q.x - static_cast<double>(k0) * pitch_;  // position within period k0
   // Candidate faces: the gentle face before tip k0, both faces of k0, the steep face after tip
   // k0+1. A sphere smaller than either face run cannot reach any other face.
@@ -54,10 +58,11 @@ int TroughWalls::floor_contacts(V3 q, double r, WallContact* out, int n, int cap
   for (const Candidate& c : cand) {
     const double px = u - static_cast<double>(c.k - k0) * pitch_ - c.seg->bx;
     const double pz = q.z - c.seg->bz;
-    const double s = px * c.seg->tx + pz * c.seg->tz;
-    if (!(s > 0.0 && s < c.seg->length)) continue;
+    // The distance test first: it rejects most candidates of a particle above the floor.
     const double d = px * c.seg->nx + pz * c.seg->nz;
-    if (d < r && d > -r) {
+    if (!(d < r && d > -r)) continue;
+    const double s = px * c.seg->tx + pz * c.seg->tz;
+    if (s > 0.0 && s < c.seg->length) {
       const std::int64_t key =
           floor_key_base + 4 * (c.k + (1L << 30)) + (c.seg == &steep_ ? 0 : 1);
       push(out, n, capacity, key, {c.seg->nx, 0.0, c.seg->nz}, r - d);
