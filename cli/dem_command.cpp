@@ -48,6 +48,9 @@ void run(DemOptionsCli& o) {
   d.periodic_width_m = units::mm_to_m(o.periodic_width_mm);
 
   validate(o.engine);
+  if (o.engine.engine == "liggghts" && d.drive_ramp_periods > 0.0)
+    throw InputError("--drive-ramp-periods = " + std::to_string(d.drive_ramp_periods) +
+                     ": the LIGGGHTS deck drives the mesh at full amplitude from t = 0; use 0 with --engine liggghts");
   const nlohmann::json r =
       o.engine.engine == "liggghts" ? run_liggghts_engine(s, d, o.run, o.engine) : dem::run_dem(s, d, o.run);
   if (o.run.quiet || r.is_null()) return;
@@ -112,6 +115,7 @@ void register_dem_command(CLI::App& app) {
   cmd->add_option("--periodic-pitches", d.periodic_pitches, "Fin pitches in the periodic cell, >= 1")->capture_default_str()->group(n);
   cmd->add_option("--periodic-width-mm", o->periodic_width_mm, "Width of the periodic cell [mm]")->capture_default_str()->group(n);
   cmd->add_option("--transient-periods", d.transient_periods, "Drive periods left out of the v_c statistics, >= 0")->capture_default_str()->group(n);
+  cmd->add_option("--drive-ramp-periods", d.drive_ramp_periods, "Soft start: the amplitude rises linearly from 0 over this many periods, >= 0 (0: full amplitude at t = 0)")->capture_default_str()->group(n);
   cmd->callback([o] { run(*o); });
 }
 

@@ -48,6 +48,7 @@ std::string preparation_hash(const Scenario& s, const DemSettings& d, std::uint6
   j.erase("drive");
   nlohmann::json dj = settings_to_json(d);
   dj.erase("transient_periods");
+  dj.erase("drive_ramp_periods");  // the settled bed does not depend on how the drive starts
   return text_hash_hex(j.dump() + dj.dump() + std::to_string(seed));
 }
 

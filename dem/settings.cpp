@@ -34,6 +34,7 @@ void validate(const DemSettings& d, const Scenario& s) {
   require_positive("dem.settle_max_time_s", d.settle_max_time_s);
   if (d.transient_periods < 0)
     throw_bad_field("dem.transient_periods", d.transient_periods, "must be >= 0");
+  require_non_negative("dem.drive_ramp_periods", d.drive_ramp_periods);
 
   const double d_max = s.bed.diameter_max_m;
   if (!(d_max > 0.0))
@@ -75,7 +76,7 @@ void validate(const DemSettings& d, const Scenario& s) {
 namespace vibcon::dem {
 
 nlohmann::json settings_to_json(const DemSettings& d) {
-  return {{"rayleigh_fraction", d.rayleigh_fraction},
+  nlohmann::json j = {{"rayleigh_fraction", d.rayleigh_fraction},
           {"time_step_s", d.time_step_s},
           {"min_steps_per_contact", d.min_steps_per_contact},
           {"skin_fraction", d.skin_fraction},
@@ -91,6 +92,10 @@ nlohmann::json settings_to_json(const DemSettings& d) {
           {"periodic_pitches", d.periodic_pitches},
           {"periodic_width_mm", units::m_to_mm(d.periodic_width_m)},
           {"transient_periods", d.transient_periods}};
+  // Only a soft start is named, so that every run made before the option existed keeps its
+  // set-up hash and cache key.
+  if (d.drive_ramp_periods > 0.0) j["drive_ramp_periods"] = d.drive_ramp_periods;
+  return j;
 }
 
 }  // namespace vibcon::dem

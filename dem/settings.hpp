@@ -41,6 +41,9 @@ struct DemSettings {
 
   // v_c statistics skip the first periods (the heap's start-up transient).
   int transient_periods = 2;
+  // Soft start: the drive's amplitude rises linearly from 0 over this many periods; 0 starts
+  // at full amplitude (a velocity jump of A omega at t = 0, as the models assume).
+  double drive_ramp_periods = 0.0;
 };
 
 void validate(const DemSettings& d, const Scenario& s);

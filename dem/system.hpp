@@ -55,10 +55,16 @@ class DemSystem {
   // Highest z a particle may reach before it counts as escaped.
   void set_ceiling(double z_m) { ceiling_m_ = z_m; }
 
-  double trough_x(double t) const { return drive_active_ ? scenario_.drive.x(t) : 0.0; }
-  double trough_vx(double t) const { return drive_active_ ? scenario_.drive.x_velocity(t) : 0.0; }
-  double trough_z(double t) const { return drive_active_ ? scenario_.drive.z(t) : 0.0; }
-  double trough_vz(double t) const { return drive_active_ ? scenario_.drive.z_velocity(t) : 0.0; }
+  // The trough's motion: the drive times the soft-start ramp r(t) (1 without one), so the
+  // velocity is r v + r' x.
+  double trough_x(double t) const { return drive_active_ ? ramp(t) * scenario_.drive.x(t) : 0.0; }
+  double trough_vx(double t) const {
+    return drive_active_ ? ramp(t) * scenario_.drive.x_velocity(t) + ramp_rate(t) * scenario_.drive.x(t) : 0.0;
+  }
+  double trough_z(double t) const { return drive_active_ ? ramp(t) * scenario_.drive.z(t) : 0.0; }
+  double trough_vz(double t) const {
+    return drive_active_ ? ramp(t) * scenario_.drive.z_velocity(t) + ramp_rate(t) * scenario_.drive.z(t) : 0.0;
+  }
   V3 gravity() const { return gravity_; }
   const PeriodicBox& box() const { return box_; }
 
@@ -92,6 +98,9 @@ class DemSystem {
   void restore(const Counters& c, PairList pairs);
 
  private:
+  double ramp_time_s() const { return settings_.drive_ramp_periods * scenario_.drive.period_s(); }
+  double ramp(double t) const { return t < ramp_time_s() ? t / ramp_time_s() : 1.0; }
+  double ramp_rate(double t) const { return t < ramp_time_s() ? 1.0 / ramp_time_s() : 0.0; }
   struct DriftOutcome {
     bool leaving;  // some particle left through the discharge end
     bool moved;    // some particle moved more than half the skin: the list must be rebuilt

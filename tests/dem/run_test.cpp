@@ -138,6 +138,11 @@ TEST_CASE("bad DEM input is refused before anything is written") {
     CHECK_THROWS_AS(run_dem(s, d, options(dir, 1e-3, 1)), InputError);
   }
   {
+    DemSettings d = small_settings();
+    d.drive_ramp_periods = -1.0;
+    CHECK_THROWS_AS(run_dem(s, d, options(dir, 1e-3, 1)), InputError);
+  }
+  {
     RunOptions o = options(dir, -1.0, 1);
     CHECK_THROWS_AS(run_dem(s, small_settings(), o), InputError);
     o = options(dir, 1e-3, 1);

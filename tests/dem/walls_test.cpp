@@ -144,3 +144,29 @@ TEST_CASE("a blow-up stops the run with the particle, the time and the likely ca
     CHECK(m.find("time step") != std::string::npos);
   }
 }
+
+TEST_CASE("a soft start ramps the trough's motion from rest to the drive, velocity consistent") {
+  Scenario s = paper_scenario();
+  DemSettings d;
+  d.drive_ramp_periods = 4.0;
+  DemSystem ramped(s, d, 1e-7);
+  DemSystem abrupt(s, DemSettings{}, 1e-7);
+  ramped.set_drive_active(true);
+  abrupt.set_drive_active(true);
+  const double T = s.drive.period_s();
+  CHECK(ramped.trough_x(0.0) == 0.0);
+  CHECK(ramped.trough_vx(0.0) == 0.0);
+  CHECK(abrupt.trough_vx(0.0) == Approx(s.drive.x_velocity(0.0)));
+  // Within the ramp: the amplitude in proportion to t / (4 T), velocity = dX/dt.
+  const double t_crest = 2.25 * T;  // a crest of sin, 56.25% through the ramp
+  CHECK(ramped.trough_x(t_crest) == Approx(0.5625 * s.drive.amplitude_m()).epsilon(1e-12));
+  for (double t : {0.3 * T, 1.7 * T, 3.1 * T}) {
+    const double h = 1e-9;
+    const double numeric = (ramped.trough_x(t + h) - ramped.trough_x(t - h)) / (2 * h);
+    CHECK(ramped.trough_vx(t) == Approx(numeric).epsilon(1e-5));
+  }
+  // After it, the motion is the drive's.
+  for (double t : {4.0 * T, 5.3 * T})
+    CHECK(ramped.trough_x(t) == Approx(abrupt.trough_x(t)).epsilon(1e-12));
+  CHECK(ramped.trough_vx(4.6 * T) == Approx(abrupt.trough_vx(4.6 * T)).epsilon(1e-12));
+}
