@@ -62,6 +62,12 @@ void half_kick(long begin, long end, double half, double gx, double gy, double g
   }
 }
 
+void half_kick(Particles& p, long begin, long end, double half, V3 g) {
+  half_kick(begin, end, half, g.x, g.y, g.z, p.vx.data(), p.vy.data(), p.vz.data(), p.wx.data(),
+            p.wy.data(), p.wz.data(), p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(),
+            p.ty.data(), p.tz.data(), p.inv_mass.data(), p.inv_inertia.data());
+}
+
 void drift(long begin, long end, double dt, double* __restrict x, double* __restrict y,
            double* __restrict z, const double* __restrict vx, const double* __restrict vy,
            const double* __restrict vz) {
@@ -304,25 +310,17 @@ DemSystem::DriftOutcome DemSystem::kick_and_drift() {
   const double hl = walls_.half_length_m(), hw = walls_.half_width_m(), ceiling = ceiling_m_;
   std::atomic<int> moved{0}, leaving{0};
   std::atomic<long> bad{none};
-  // Raw restrict pointers: the arrays never alias, and saying so lets the update loop
-  // vectorise; through the vectors the compiler must reload every base after each store.
+  // Raw restrict pointers: the arrays never alias, and saying so lets the loops vectorise;
+  // through the vectors the compiler must reload every base after each store.
   double* __restrict x = p.x.data();
   double* __restrict y = p.y.data();
   double* __restrict z = p.z.data();
-  double* __restrict vx = p.vx.data();
-  double* __restrict vy = p.vy.data();
-  double* __restrict vz = p.vz.data();
-  double* __restrict wx = p.wx.data();
-  double* __restrict wy = p.wy.data();
-  double* __restrict wz = p.wz.data();
-  const double* __restrict fx = p.fx.data();
-  const double* __restrict fy = p.fy.data();
-  const double* __restrict fz = p.fz.data();
-  const double* __restrict tx = p.tx.data();
-  const double* __restrict ty = p.ty.data();
-  const double* __restrict tz = p.tz.data();
-  const double* __restrict inv_mass = p.inv_mass.data();
-  const double* __restrict inv_inertia = p.inv_inertia.data();
+  const double* __restrict vx = p.vx.data();
+  const double* __restrict vy = p.vy.data();
+  const double* __restrict vz = p.vz.data();
+  const double* __restrict wx = p.wx.data();
+  const double* __restrict wy = p.wy.data();
+  const double* __restrict wz = p.wz.data();
   const double* __restrict ref_x = p.ref_x.data();
   const double* __restrict ref_y = p.ref_y.data();
   const double* __restrict ref_z = p.ref_z.data();
@@ -330,8 +328,7 @@ DemSystem::DriftOutcome DemSystem::kick_and_drift() {
   char* leaving_flag = leaving_.data();
   const bool open_end = walls_.discharge_open();
   parallel_blocks(n, threads_, [&](long begin, long end) {
-    half_kick(begin, end, half, g.x, g.y, g.z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz,
-              inv_mass, inv_inertia);
+    half_kick(p, begin, end, half, g);
     drift(begin, end, dt, x, y, z, vx, vy, vz);
     // The checks as a branch-free sweep; the rare particle that fails one is found by a second
     // sweep of this block only.
@@ -407,20 +404,12 @@ void DemSystem::gather_and_kick() {
   const V3 g = gravity_;
   double t2 = omp_get_wtime();
   const long m = static_cast<long>(p.size());
-  double* __restrict vx = p.vx.data();
-  double* __restrict vy = p.vy.data();
-  double* __restrict vz = p.vz.data();
-  double* __restrict wx = p.wx.data();
-  double* __restrict wy = p.wy.data();
-  double* __restrict wz = p.wz.data();
   double* __restrict fx = p.fx.data();
   double* __restrict fy = p.fy.data();
   double* __restrict fz = p.fz.data();
   double* __restrict tx = p.tx.data();
   double* __restrict ty = p.ty.data();
   double* __restrict tz = p.tz.data();
-  const double* __restrict inv_mass = p.inv_mass.data();
-  const double* __restrict inv_inertia = p.inv_inertia.data();
   const std::int32_t *offset = pairs_.offset.data(), *t_offset = pairs_.t_offset.data(),
                      *t_pair = pairs_.t_pair.data();
   const V3 *pair_force = pair_force_.data(), *pair_torque_i = pair_torque_i_.data(),
@@ -447,8 +436,7 @@ void DemSystem::gather_and_kick() {
       ty[k] = tq.y;
       tz[k] = tq.z;
     }
-    half_kick(begin, end, half, g.x, g.y, g.z, vx, vy, vz, wx, wy, wz, fx, fy, fz, tx, ty, tz,
-              inv_mass, inv_inertia);
+    half_kick(p, begin, end, half, g);
   });
   times_.integration += omp_get_wtime() - t2;
 }
