@@ -48,9 +48,6 @@ void run(DemOptionsCli& o) {
   d.periodic_width_m = units::mm_to_m(o.periodic_width_mm);
 
   validate(o.engine);
-  if (o.engine.engine == "liggghts" && d.drive_ramp_periods > 0.0)
-    throw InputError("--drive-ramp-periods = " + std::to_string(d.drive_ramp_periods) +
-                     ": the LIGGGHTS deck drives the mesh at full amplitude from t = 0; use 0 with --engine liggghts");
   const nlohmann::json r =
       o.engine.engine == "liggghts" ? run_liggghts_engine(s, d, o.run, o.engine) : dem::run_dem(s, d, o.run);
   if (o.run.quiet || r.is_null()) return;

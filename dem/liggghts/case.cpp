@@ -30,6 +30,9 @@ void refuse_unsupported(const DemSettings& d, const RunOptions& o) {
     throw InputError("--rolling-model " + std::string(rolling_model_name(d.rolling_model)) +
                      ": LIGGGHTS' constant-torque model (cdt) acts on the relative spin; use relative_spin");
   if (o.resume) throw InputError("--resume: not available with --engine liggghts (rerun the case)");
+  if (d.drive_ramp_periods > 0.0)
+    throw InputError("--drive-ramp-periods = " + std::to_string(d.drive_ramp_periods) +
+                     ": the LIGGGHTS deck drives the mesh at full amplitude from t = 0; use 0 with --engine liggghts");
   if (o.vtk_interval_s > 0.0)
     throw InputError("--vtk-interval-s: not available with --engine liggghts (the particle dumps are in post/)");
 }

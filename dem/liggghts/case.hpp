@@ -51,7 +51,7 @@ struct CasePlan {
 };
 
 // InputError for anything the LIGGGHTS engine cannot represent (periodic cell, own-spin
-// rolling, resume, VTK snapshots) or a heap the hopper cannot hold.
+// rolling, a soft start of the drive, resume, VTK snapshots) or a heap the hopper cannot hold.
 CasePlan plan_case(const Scenario& s, const DemSettings& d, const RunOptions& o);
 
 nlohmann::json plan_to_json(const CasePlan& p);

@@ -24,6 +24,8 @@ err=$("$vibcon" dem --engine liggghts --periodic --bed-depth-mm 1 -o "$work/b" "
 check "periodic cell" 2 $rc "--periodic" "$err" "$work/b"
 err=$("$vibcon" dem --engine liggghts --rolling-model own_spin -o "$work/c" "${fast[@]}" 2>&1); rc=$?
 check "own-spin rolling" 2 $rc "relative_spin" "$err" "$work/c"
+err=$("$vibcon" dem --engine liggghts --drive-ramp-periods 2 -o "$work/c2" "${fast[@]}" 2>&1); rc=$?
+check "soft start" 2 $rc "--drive-ramp-periods" "$err" "$work/c2"
 err=$("$vibcon" dem --run -o "$work/d" "${fast[@]}" 2>&1); rc=$?
 check "--run without liggghts" 2 $rc "--engine liggghts" "$err" "$work/d"
 err=$("$vibcon" dem --engine liggghts --particles 100000 -o "$work/e" --duration-s 0.01 -q 2>&1); rc=$?
