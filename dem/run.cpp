@@ -284,7 +284,9 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
       {"flow_state_description", state_description(flow)},
       {"vibration_strength", vibration_strength(s)},
       {"vibrated_time_s", sys.time()},
-      {"particles_initial", s.bed.particle_count},
+      // Every particle generated is still here or was counted leaving: in the periodic cell
+      // that is the bed's own count, not the scenario's heap size.
+      {"particles_initial", sys.particles().size() + sys.discharged_count()},
       {"particles_final", sys.particles().size()},
       {"discharged_particles", sys.discharged_count()},
       {"discharged_mass_kg", sys.discharged_mass()},

@@ -151,3 +151,20 @@ TEST_CASE("bad DEM input is refused before anything is written") {
   }
   CHECK_FALSE(fs::exists(dir));
 }
+
+TEST_CASE("a periodic-cell run reports the bed's own particle count") {
+  Scenario s = small_scenario();
+  s.bed.depth_m = 0.5e-3;
+  DemSettings d = small_settings();
+  d.periodic = true;
+  d.periodic_pitches = 1;
+  d.periodic_width_m = 0.4e-3;
+  DemSystem probe(s, d, 1e-7);
+  const long expected = periodic_bed_particle_count(probe);
+  REQUIRE(expected != s.bed.particle_count);
+  const fs::path dir = fresh_dir("periodic_count");
+  run_dem(s, d, options(dir, 2e-4, 1));
+  const auto r = nlohmann::json::parse(file_text(dir / result_file));
+  CHECK(r["particles_initial"].get<long>() == expected);
+  CHECK(r["particles_final"].get<long>() == expected);
+}
