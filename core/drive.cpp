@@ -33,6 +33,8 @@ double Drive::z_velocity(double t) const {
          std::cos(omega_ * t + normal_.phase_rad);
 }
 double Drive::z_acceleration(double t) const {
+  // The models evaluate it inside every right-hand side: skip the sine for a purely axial drive.
+  if (normal_.amplitude_ratio == 0.0) return 0.0;
   return -normal_.amplitude_ratio * amplitude_m_ * omega_ * omega_ *
          std::sin(omega_ * t + normal_.phase_rad);
 }

@@ -45,10 +45,10 @@ ContactPath::ContactPath(const FinProfile& profile, double radius_m)
     : profile_(profile), radius_(radius_m) {
   require_non_negative("bed.particle_diameter_mm", 2e3 * radius_m);
   if (profile_.is_smooth()) return;
-  const double a = std::atan(profile_.tan_alpha());
-  const double b = std::atan(profile_.tan_beta());
-  const Eigen::Vector2d n_steep(std::sin(a), std::cos(a));
-  const Eigen::Vector2d n_gentle(-std::sin(b), std::cos(b));
+  const double a = alpha_ = std::atan(profile_.tan_alpha());
+  const double b = beta_ = std::atan(profile_.tan_beta());
+  const Eigen::Vector2d n_steep = n_steep_ = {std::sin(a), std::cos(a)};
+  const Eigen::Vector2d n_gentle = n_gentle_ = {-std::sin(b), std::cos(b)};
   // Valley corner: n_steep . (p - tip) = r and n_gentle . (p - valley) = r, tip at the origin.
   const Eigen::Vector2d valley(profile_.steep_run_m(), -profile_.height_m());
   Eigen::Matrix2d m;
@@ -85,12 +85,11 @@ PathSegment ContactPath::segment(long k, PathPiece piece) const {
     s.x_end = s.x_begin + smooth_piece_m;
     return s;
   }
-  const double a = std::atan(profile_.tan_alpha());
-  const double b = std::atan(profile_.tan_beta());
+  const double a = alpha_, b = beta_;
   const Eigen::Vector2d tip(profile_.tip_x_m(k), profile_.height_m());
   const Eigen::Vector2d next_tip(profile_.tip_x_m(k + 1), profile_.height_m());
-  const Eigen::Vector2d n_steep(std::sin(a), std::cos(a));
-  const Eigen::Vector2d n_gentle(-std::sin(b), std::cos(b));
+  const Eigen::Vector2d& n_steep = n_steep_;
+  const Eigen::Vector2d& n_gentle = n_gentle_;
   const Eigen::Vector2d corner = tip + corner_offset_;
   auto line = [&](const Eigen::Vector2d& p0, const Eigen::Vector2d& p1) {
     s.is_arc = false;

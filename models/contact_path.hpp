@@ -59,6 +59,9 @@ class ContactPath {
   double period_start(long k) const;
   FinProfile profile_;
   double radius_;
+  // Face angles and outward normals, computed once: segment() runs inside every root function.
+  double alpha_ = 0.0, beta_ = 0.0;
+  Eigen::Vector2d n_steep_ = Eigen::Vector2d::Zero(), n_gentle_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d corner_offset_;  // valley corner of the offset path, relative to the tip
   double arc_half_before_ = 0.0;   // x extent of the tip arc before / after the tip
   double arc_half_after_ = 0.0;

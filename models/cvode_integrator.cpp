@@ -62,6 +62,10 @@ CvodeIntegrator::CvodeIntegrator(int n, double relative_tolerance,
   impl_->y = N_VNew_Serial(n, impl_->context);
   impl_->atol = N_VNew_Serial(n, impl_->context);
   if (!impl_->y || !impl_->atol) throw std::runtime_error("CVODE N_VNew_Serial failed");
+  // Fused vector operations (one call for CVODE's Nordsieck sums instead of one per term): with
+  // 4-16 components the per-call overhead is most of CVODE's time. The solver clones y, so
+  // every work vector inherits them.
+  check(N_VEnableFusedOps_Serial(impl_->y, SUNTRUE), "N_VEnableFusedOps_Serial");
   for (int i = 0; i < n; ++i) {
     NV_Ith_S(impl_->y, i) = 0.0;
     NV_Ith_S(impl_->atol, i) = absolute_tolerance[i];

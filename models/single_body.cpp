@@ -109,7 +109,11 @@ class Simulation {
   Eigen::Vector2d position() const;
   Eigen::Vector2d velocity() const;
   double normal_force(const PathSegment& seg, double s, double u, double t) const {
-    return -force(t).dot(seg.normal(s)) - seg.curvature() * u * u;
+    return normal_force(seg, s, u, force(t));
+  }
+  // With the applied force already evaluated (the right-hand sides and roots need it twice).
+  static double normal_force(const PathSegment& seg, double s, double u, const Eigen::Vector2d& f) {
+    return -f.dot(seg.normal(s)) - seg.curvature() * u * u;
   }
 
   const Scenario& scenario_;
@@ -295,9 +299,10 @@ void Simulation::start_phase(double t) {
       cvode_.start(
           t, y_,
           [this](double tt, const double* y, double* yd) {
-            const double n = std::max(normal_force(seg_, y[0], y[1], tt), 0.0);
+            const Eigen::Vector2d f = force(tt);
+            const double n = std::max(normal_force(seg_, y[0], y[1], f), 0.0);
             yd[0] = y[1];
-            yd[1] = force(tt).dot(seg_.tangent(y[0])) - sign_ * mu_ * n;
+            yd[1] = f.dot(seg_.tangent(y[0])) - sign_ * mu_ * n;
             yd[2] = yd[3] = 0.0;
           },
           4,
@@ -314,7 +319,7 @@ void Simulation::start_phase(double t) {
           t, y_, [](double, const double*, double* yd) { yd[0] = yd[1] = yd[2] = yd[3] = 0.0; }, 3,
           [this](double tt, const double* y, double* g) {
             const Eigen::Vector2d f = force(tt);
-            const double n = normal_force(seg_, y[0], 0.0, tt);
+            const double n = normal_force(seg_, y[0], 0.0, f);
             const double ft = f.dot(seg_.tangent(y[0]));
             g[0] = ft - mu_ * n - force_eps_;
             g[1] = -ft - mu_ * n - force_eps_;
@@ -520,8 +525,13 @@ Prediction Simulation::run() {
     if (multiple) break;
     if (done % block == 0 && done >= block * min_blocks) {
       const int begin = (done / 5 / block) * block;
+      // A body that has not left its valley over the whole measured window is reported as
+      // v_c = 0 with no error (below): that answer already meets the goal, so stop here rather
+      // than average its rocking to the cap.
+      const auto [lo, hi] = std::minmax_element(valley.begin() + begin, valley.end());
       const WindowStats w = window_stats(displacement, begin, done, block);
-      if (w.standard_error / T <= std::max(0.02 * std::abs(w.mean) / T, v_tolerance)) {
+      if ((pitch > 0.0 && *lo == *hi) ||
+          w.standard_error / T <= std::max(0.02 * std::abs(w.mean) / T, v_tolerance)) {
         converged = true;
         break;
       }
