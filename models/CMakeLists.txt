@@ -2,6 +2,7 @@
 add_library(vibcon_models
   contact_path.cpp
   cvode_integrator.cpp
+  fin_body.cpp
   layered.cpp
   oblique.cpp
   registry.cpp
