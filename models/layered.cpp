@@ -12,17 +12,26 @@
 // K = G / (h / N) (a shear modulus over the layer thickness), C = 2 zeta sqrt(K m).
 // When g_n < 0 the bed is thrown: every normal load, so every friction limit, is zero; the
 // bed's own normal motion is not followed (it lands, plastically, when g_n turns positive).
+//
+// With fin_body = 1 the bottom layer is instead the single body's FinBody on the bare fin path
+// (flight, slide, stick, corner, impacts): the chain force T_1 pushes it along x and the layers
+// above ride on it normally (normal mass ratio N), so with one layer it is the single-body
+// model. The chains' Coulomb limits keep the loads N_k above; impacts act on the bottom layer
+// alone (elastic and viscous chains carry no impulse).
 #include "models/layered.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "core/input_error.hpp"
 #include "core/units.hpp"
 #include "models/cvode_integrator.hpp"
+#include "models/fin_body.hpp"
+#include "models/single_body.hpp"
 
 namespace vibcon {
 
@@ -50,6 +59,10 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
       {"tip_shear_friction", "1", "resistance to shearing the bottom layer back over the fin tips",
        0.01, 100.0, 2.0},
       {"wall_friction_factor", "1", "floor friction = factor * material.friction_pw", 0.05, 3.0, 1.0},
+      {"fin_body", "1",
+       "bottom layer: 0 the ratchet of a bed over sand-filled valleys, 1 the single body on the "
+       "bare fin path (whole number)",
+       0.0, 1.0, 0.0, true},
   };
 }
 
@@ -71,6 +84,8 @@ struct Setup {
   int n;
   double m, K, C, mu_b;
   RatchetLaw floor;
+  bool fin_body = false;  // bottom layer: the fin body on the fin path instead of the ratchet
+  BodyContact body{0.0, 0.0};
 };
 
 class LayeredSimulation {
@@ -81,24 +96,48 @@ class LayeredSimulation {
         k_(setup),
         o_(o),
         n_(setup.n),
-        y_(3 * setup.n - 1, 0.0),
+        fins_(setup.fin_body),
+        y_(size(), 0.0),
         modes_(setup.n, Slip::Stick),
-        cvode_(3 * setup.n - 1, o.relative_tolerance, tolerances(), s.drive.period_s() / 64.0) {}
+        cvode_(size(), o.relative_tolerance, tolerances(), default_max_step()) {
+    // The layers above ride on the fin body normally: its normal inertia and weight are the bed's.
+    if (fins_) body_.emplace(s, setup.body, o, static_cast<double>(setup.n));
+  }
 
   Prediction run();
 
  private:
+  // State: the ratchet floor holds x_0, u_0 in the slots of layer 0; the fin body holds its own
+  // four (models/fin_body) ahead of the upper layers' x_k, u_k, e_k (k >= 1).
+  int size() const { return fins_ ? 3 * n_ + 1 : 3 * n_ - 1; }
+  double default_max_step() const {
+    // The chains' roots need T/64; a fin body alone keeps the single body's bound.
+    return d_.period_s() / (fins_ && n_ == 1 ? 16.0 : 64.0);
+  }
   std::vector<double> tolerances() const {
     const double xa = o_.absolute_tolerance_scale * d_.amplitude_m();
     const double va = xa * d_.omega();
-    std::vector<double> tol(3 * n_ - 1, xa);
-    for (int k = 0; k < n_; ++k) tol[n_ + k] = va;
+    std::vector<double> tol(size(), xa);
+    for (int k = fins_ ? 1 : 0; k < n_; ++k) tol[iu(k)] = va;
+    if (fins_) tol[2] = tol[3] = va;
     return tol;
   }
-  // Index helpers into y: x_k, u_k, e_k (k >= 1).
-  int ix(int k) const { return k; }
-  int iu(int k) const { return n_ + k; }
-  int ie(int k) const { return 2 * n_ + k - 1; }
+  // Index helpers into y: x_k, u_k (k >= 1, or k = 0 on the ratchet), e_k (k >= 1).
+  int ix(int k) const { return fins_ ? k + 3 : k; }
+  int iu(int k) const { return fins_ ? n_ + 2 + k : n_ + k; }
+  int ie(int k) const { return fins_ ? 2 * n_ + 1 + k : 2 * n_ + k - 1; }
+  // Velocity of layer k relative to the trough, and the bottom layer's position.
+  double u_of(int k, const double* y) const {
+    return k == 0 && fins_ ? body_->x_velocity(y) : y[iu(k)];
+  }
+  double floor_x() const { return fins_ ? body_->position().x() : y_[ix(0)]; }
+  bool floor_at_rest() const { return fins_ ? body_->at_rest() : modes_[0] == Slip::Stick; }
+  int floor_root_count() const { return fins_ ? body_->root_count() : 2; }
+  int chain_root(int k) const { return 1 + floor_root_count() + 2 * (k - 1); }
+  // The chains' push on the fin body per unit of its mass, at its x velocity vx.
+  double body_push(const double* y, double vx) const {
+    return n_ > 1 ? (k_.K * y[ie(1)] + k_.C * (y[iu(1)] - vx)) / k_.m : 0.0;
+  }
 
   double along(double t) const { return s_.gravity_along() - d_.x_acceleration(t); }
   double normal_acc(double t) const { return -s_.gravity_normal() + d_.z_acceleration(t); }
@@ -112,7 +151,7 @@ class LayeredSimulation {
     return normal_acc(t) > 0.0 ? (n_ - k) * k_.m * normal_jerk(t) : 0.0;
   }
   double chain_force(int k, const double* y) const {
-    return k_.K * y[ie(k)] + k_.C * (y[iu(k)] - y[iu(k - 1)]);
+    return k_.K * y[ie(k)] + k_.C * (y[iu(k)] - u_of(k - 1, y));
   }
   // Force on the bottom layer from everything but the floor.
   double floor_demand(double t, const double* y) const {
@@ -131,6 +170,8 @@ class LayeredSimulation {
   Setup k_;
   PredictOptions o_;
   int n_;
+  bool fins_;
+  std::optional<FinBody> body_;
   std::vector<double> y_;
   std::vector<Slip> modes_;  // [0]: floor, [k >= 1]: interface k
   CvodeIntegrator cvode_;
@@ -140,7 +181,8 @@ class LayeredSimulation {
 
 void LayeredSimulation::rhs(double t, const double* y, double* yd) const {
   const double a = along(t);
-  for (int k = 0; k < n_; ++k) {
+  if (fins_) body_->rhs(t, y, body_push(y, body_->x_velocity(y)), yd);
+  for (int k = fins_ ? 1 : 0; k < n_; ++k) {
     const double below = k == 0 ? 0.0 : chain_force(k, y);
     const double above = k + 1 < n_ ? chain_force(k + 1, y) : 0.0;
     if (k == 0) {
@@ -157,17 +199,20 @@ void LayeredSimulation::rhs(double t, const double* y, double* yd) const {
     yd[ix(k)] = y[iu(k)];
     yd[iu(k)] = a + (above - below) / k_.m;
     yd[ie(k)] = modes_[k] == Slip::Stick
-                    ? y[iu(k)] - y[iu(k - 1)]
+                    ? y[iu(k)] - u_of(k - 1, y)
                     : sign_of(modes_[k]) * k_.mu_b * load_rate(k, t) / k_.K;
   }
 }
 
-// g[0]: the normal acceleration (throw and landing); g[1], g[2]: the floor; g[2k+1], g[2k+2]:
-// interface k. A stuck contact watches both friction limits (rising crossings); a slipping one
-// watches the end of its slip (a crossing against the sliding direction) and parks the other.
+// g[0]: the normal acceleration (throw and landing); then the floor's roots (the ratchet's two,
+// or the fin body's of its mode); then two per interface k. A stuck contact watches both
+// friction limits (rising crossings); a slipping one watches the end of its slip (a crossing
+// against the sliding direction) and parks the other.
 void LayeredSimulation::roots(double t, const double* y, double* g) const {
   g[0] = normal_acc(t);
-  if (modes_[0] == Slip::Stick) {
+  if (fins_) {
+    body_->roots(t, y, body_push(y, body_->x_velocity(y)), g + 1);
+  } else if (modes_[0] == Slip::Stick) {
     const double f = floor_demand(t, y), w = load(0, t);
     g[1] = f - k_.floor.forward * w;
     g[2] = -f - k_.floor.backward * w;
@@ -177,13 +222,14 @@ void LayeredSimulation::roots(double t, const double* y, double* g) const {
   }
   for (int k = 1; k < n_; ++k) {
     const double limit = k_.mu_b * load(k, t);
+    const int r = chain_root(k);
     if (modes_[k] == Slip::Stick) {
-      g[2 * k + 1] = k_.K * y[ie(k)] - limit;
-      g[2 * k + 2] = -k_.K * y[ie(k)] - limit;
+      g[r] = k_.K * y[ie(k)] - limit;
+      g[r + 1] = -k_.K * y[ie(k)] - limit;
     } else {
       const double s = sign_of(modes_[k]);
-      g[2 * k + 1] = (y[iu(k)] - y[iu(k - 1)]) - s * k_.mu_b * load_rate(k, t) / k_.K;
-      g[2 * k + 2] = 1.0;
+      g[r] = (y[iu(k)] - u_of(k - 1, y)) - s * k_.mu_b * load_rate(k, t) / k_.K;
+      g[r + 1] = 1.0;
     }
   }
 }
@@ -213,16 +259,23 @@ void LayeredSimulation::start_phase(double t) {
   t_ = t;
   if (++events_ > 200000L + 2000L * o_.max_periods)
     throw std::runtime_error("layered: too many stick/slip events at t = " + std::to_string(t) + " s");
-  std::vector<int> dir(2 * n_ + 1, 0);
-  dir[1] = modes_[0] == Slip::Stick ? 1 : -static_cast<int>(modes_[0]);
-  dir[2] = 1;
+  const int n_roots = 1 + floor_root_count() + 2 * (n_ - 1);
+  std::vector<int> dir(n_roots, 0);
+  if (fins_) {
+    const std::vector<int> body_dir = body_->root_directions();
+    std::copy(body_dir.begin(), body_dir.end(), dir.begin() + 1);
+  } else {
+    dir[1] = modes_[0] == Slip::Stick ? 1 : -static_cast<int>(modes_[0]);
+    dir[2] = 1;
+  }
   for (int k = 1; k < n_; ++k) {
-    dir[2 * k + 1] = modes_[k] == Slip::Stick ? 1 : -static_cast<int>(modes_[k]);
-    dir[2 * k + 2] = 1;
+    dir[chain_root(k)] = modes_[k] == Slip::Stick ? 1 : -static_cast<int>(modes_[k]);
+    dir[chain_root(k) + 1] = 1;
   }
   cvode_.start(
-      t, y_.data(), [this](double tt, const double* y, double* yd) { rhs(tt, y, yd); }, 2 * n_ + 1,
-      [this](double tt, const double* y, double* g) { roots(tt, y, g); }, dir);
+      t, y_.data(), [this](double tt, const double* y, double* yd) { rhs(tt, y, yd); }, n_roots,
+      [this](double tt, const double* y, double* g) { roots(tt, y, g); }, dir,
+      fins_ ? body_->max_step() : 0.0);
 }
 
 void LayeredSimulation::handle(const CvodeIntegrator::Step& step) {
@@ -230,24 +283,31 @@ void LayeredSimulation::handle(const CvodeIntegrator::Step& step) {
   const auto& r = step.fired;
   // Chains first: the floor's decision depends on the chain force above it.
   for (int k = 1; k < n_; ++k) {
-    if (r[2 * k + 1] == 0 && r[2 * k + 2] == 0 && r[0] == 0) continue;
+    const int c = chain_root(k);
+    if (r[c] == 0 && r[c + 1] == 0 && r[0] == 0) continue;
     if (modes_[k] == Slip::Stick) {
-      if (r[2 * k + 1] != 0) {
+      if (r[c] != 0) {
         modes_[k] = Slip::Forward;
         y_[ie(k)] = k_.mu_b * load(k, t) / k_.K;
-      } else if (r[2 * k + 2] != 0) {
+      } else if (r[c + 1] != 0) {
         modes_[k] = Slip::Backward;
         y_[ie(k)] = -k_.mu_b * load(k, t) / k_.K;
       } else {
         decide_chain(k, t);
       }
-    } else if (r[2 * k + 1] != 0) {
+    } else if (r[c] != 0) {
       modes_[k] = Slip::Stick;  // the slider stopped; the chains reform at their current strain
     } else {
       decide_chain(k, t);
     }
   }
-  if (r[1] != 0 || r[2] != 0 || r[0] != 0) {
+  if (fins_) {
+    const std::vector<int> fired(r.begin() + 1, r.begin() + 1 + floor_root_count());
+    if (std::any_of(fired.begin(), fired.end(), [](int f) { return f != 0; })) {
+      body_->handle_roots(t, fired, [this](double vx) { return body_push(y_.data(), vx); });
+      std::copy(body_->state(), body_->state() + FinBody::state_size, y_.begin());
+    }
+  } else if (r[1] != 0 || r[2] != 0 || r[0] != 0) {
     if (modes_[0] == Slip::Stick && r[1] != 0) modes_[0] = Slip::Forward;
     else if (modes_[0] == Slip::Stick && r[2] != 0) modes_[0] = Slip::Backward;
     else if (modes_[0] != Slip::Stick && r[1] != 0) {
@@ -271,30 +331,53 @@ Prediction LayeredSimulation::run() {
   std::vector<std::complex<double>> fundamental(n_);  // of u_k over the last period
   std::vector<double> mean_abs(n_);
   std::vector<std::vector<double>> rows;
-  std::vector<std::vector<double>> ends;  // state and modes at every period end
-  auto snapshot = [&]() {
-    std::vector<double> v;
-    for (int k = 0; k < n_; ++k) v.push_back(y_[iu(k)]);
-    for (int k = 1; k < n_; ++k) v.push_back(y_[ie(k)]);
-    for (int k = 0; k < n_; ++k) v.push_back(static_cast<double>(static_cast<int>(modes_[k])));
-    return v;
+  // State at every period end: velocities, strains (and the fin body's place within its fin
+  // period), modes.
+  struct End {
+    std::vector<double> v, e;
+    std::vector<int> modes;
+    double phase = 0.0;
   };
-  auto same = [&](const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<End> ends;
+  const FinProfile& fins = s_.trough.fins;
+  const double pitch = fins.is_smooth() ? 0.0 : fins.pitch_m();
+  auto snapshot = [&]() {
+    End end;
+    for (int k = fins_ ? 1 : 0; k < n_; ++k) end.v.push_back(y_[iu(k)]);
+    for (int k = 1; k < n_; ++k) end.e.push_back(y_[ie(k)]);
+    for (int k = fins_ ? 1 : 0; k < n_; ++k) end.modes.push_back(static_cast<int>(modes_[k]));
+    if (fins_) {
+      const Eigen::Vector2d p = body_->position(), v = body_->velocity();
+      end.v.push_back(v.x());
+      end.v.push_back(v.y());
+      end.modes.push_back(static_cast<int>(body_->mode()));
+      end.modes.push_back(body_->mode() == BodyMode::Flight ? -1 : static_cast<int>(body_->piece()));
+      end.phase = pitch > 0.0 ? p.x() - pitch * std::floor(p.x() / pitch) : 0.0;
+    }
+    return end;
+  };
+  auto same = [&](const End& a, const End& b) {
     const double vt = 1e-6 * d_.amplitude_m() * w, et = 1e-6 * d_.amplitude_m();
-    for (int i = 0; i < n_; ++i) if (std::abs(a[i] - b[i]) > vt) return false;
-    for (int i = n_; i < 2 * n_ - 1; ++i) if (std::abs(a[i] - b[i]) > et) return false;
-    for (int i = 2 * n_ - 1; i < 3 * n_ - 1; ++i) if (a[i] != b[i]) return false;
-    return true;
+    for (size_t i = 0; i < a.v.size(); ++i) if (std::abs(a.v[i] - b.v[i]) > vt) return false;
+    for (size_t i = 0; i < a.e.size(); ++i) if (std::abs(a.e[i] - b.e[i]) > et) return false;
+    double dx = std::abs(a.phase - b.phase);
+    if (pitch > 0.0) dx = std::min(dx, pitch - dx);
+    return dx <= et && a.modes == b.modes;
   };
 
-  decide_floor(0.0);
+  if (fins_) {
+    body_->start_at_rest([this](double vx) { return body_push(y_.data(), vx); });
+    std::copy(body_->state(), body_->state() + FinBody::state_size, y_.begin());
+  } else {
+    decide_floor(0.0);
+  }
   start_phase(0.0);
   ends.push_back(snapshot());
   int multiple = 0;
   for (int p = 0; p < o_.max_periods && multiple == 0; ++p) {
     const double t_end = (p + 1) * T;
     std::vector<double> x0(n_);
-    for (int k = 0; k < n_; ++k) x0[k] = y_[ix(k)];
+    for (int k = 0; k < n_; ++k) x0[k] = k == 0 ? floor_x() : y_[ix(k)];
     std::fill(fundamental.begin(), fundamental.end(), std::complex<double>(0.0));
     std::fill(mean_abs.begin(), mean_abs.end(), 0.0);
     double stuck = 0.0;
@@ -306,27 +389,28 @@ Prediction LayeredSimulation::run() {
       // Fig. 18's v_p is the lab-frame velocity (the integral of the force on the grains):
       // amplitude and lag are taken there; its period mean is v_c all the same.
       for (int k = 0; k < n_; ++k) {
-        const double v = y_[iu(k)] + d_.x_velocity(ts);
+        const double v = u_of(k, y_.data()) + d_.x_velocity(ts);
         fundamental[k] += v * std::exp(std::complex<double>(0.0, -w * ts));
         mean_abs[k] += std::abs(v);
       }
       if (keep) {
         std::vector<double> row{ts, d_.x(ts) * 1e3, d_.x_velocity(ts) * 1e3};
-        for (int k = 0; k < n_; ++k) row.push_back(y_[iu(k)] * 1e3);
-        for (int k = 0; k < n_; ++k) row.push_back((y_[iu(k)] + d_.x_velocity(ts)) * 1e3);
+        for (int k = 0; k < n_; ++k) row.push_back(u_of(k, y_.data()) * 1e3);
+        for (int k = 0; k < n_; ++k) row.push_back((u_of(k, y_.data()) + d_.x_velocity(ts)) * 1e3);
         period_rows.push_back(std::move(row));
       }
       const double target = j + 1 == M ? t_end : ts + dt;
       while (t_ < target) {
-        const bool was_stuck = modes_[0] == Slip::Stick;
+        const bool was_stuck = floor_at_rest();
         const double before = t_;
         const auto step = cvode_.advance(target, t_end, y_.data());
+        if (fins_) std::copy(y_.begin(), y_.begin() + FinBody::state_size, body_->state());
         if (was_stuck) stuck += step.t - before;
         t_ = step.t;
         if (step.root) handle(step);
       }
     }
-    for (int k = 0; k < n_; ++k) disp[k].push_back(y_[ix(k)] - x0[k]);
+    for (int k = 0; k < n_; ++k) disp[k].push_back((k == 0 ? floor_x() : y_[ix(k)]) - x0[k]);
     floor_stick.push_back(stuck / T);
     if (keep) {
       rows.insert(rows.end(), period_rows.begin(), period_rows.end());
@@ -366,7 +450,6 @@ Prediction LayeredSimulation::run() {
     pred.period_spread_m_s = window > 1 ? std::sqrt(var / (window - 1)) : 0.0;
     pred.standard_error_m_s = pred.period_spread_m_s / std::sqrt(static_cast<double>(window));
   }
-  const FinProfile& fins = s_.trough.fins;
   pred.tips_crossed_per_period = fins.is_smooth() ? 0.0 : vc[0] * T / fins.pitch_m();
   pred.vibration_strength = vibration_strength(s_);
   pred.state = classify_flow(pred.conveying_velocity_m_s);
@@ -418,12 +501,21 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   setup.mu_b = p.at("bulk_friction");
   setup.floor = ratchet_law(s.trough.fins, p.at("wall_friction_factor") * s.material.friction_pw,
                             p.at("tip_shear_friction"));
+  const double fin_body = p.at("fin_body");
+  if (fin_body != 0.0 && fin_body != 1.0)
+    throw_bad_field("layered.fin_body", fin_body, "must be 0 (ratchet) or 1 (fin body)");
+  setup.fin_body = fin_body == 1.0;
+  // Restitution 0, the single body's default: a granular lump hitting a face keeps no normal
+  // velocity.
+  setup.body = {p.at("wall_friction_factor") * s.material.friction_pw, 0.0};
   LayeredSimulation sim(s, setup, options);
   Prediction pred = sim.run();
   pred.model = name();
   pred.extra["chain_frequency_hz"] = std::sqrt(setup.K / setup.m) / (2.0 * units::pi);
-  pred.extra["floor_forward_friction"] = setup.floor.forward;
-  pred.extra["floor_backward_friction"] = setup.floor.backward;
+  if (!setup.fin_body) {
+    pred.extra["floor_forward_friction"] = setup.floor.forward;
+    pred.extra["floor_backward_friction"] = setup.floor.backward;
+  }
   return pred;
 }
 

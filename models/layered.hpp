@@ -5,7 +5,8 @@
 // force reaches the bulk friction limit under the weight above, then slip), in parallel with a
 // viscous shear damper. Tilted gravity, the planet's g and the drive's pseudo-force act on
 // every layer; the trough's normal motion Z(t) modulates every normal load. Each stick/slip
-// switch is a CVODE root: friction is never smoothed.
+// switch is a CVODE root: friction is never smoothed. Optionally (fin_body = 1) the bottom layer
+// is the single body on the bare fin path (models/fin_body) instead of the ratchet.
 #pragma once
 #include "models/model.hpp"
 

@@ -1,9 +1,11 @@
-// The layered-slip model: its analytic limits (one layer equals the single body, rigid chains
-// move the bed as one block, the ratchet's onset equals the single body's oracle), the
-// paper's qualitative facts, monotonic trends, event accuracy and bad input.
+// The layered-slip model: its analytic limits (one layer equals the single body on a smooth
+// floor, and on the fins when its bottom layer is the fin body; rigid chains move the bed as one
+// block; the ratchet's onset equals the single body's oracle), the paper's qualitative facts,
+// monotonic trends, event accuracy and bad input.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
 
 #include "core/input_error.hpp"
 #include "core/units.hpp"
@@ -120,4 +122,48 @@ TEST_CASE("layered: bad parameters are InputErrors") {
   CHECK_THROWS_AS(layered(s, {{"layers", 2.5}}), InputError);
   CHECK_THROWS_AS(layered(s, {{"chain_damping_ratio", 0.0}}), InputError);
   CHECK_THROWS_AS(layered(s, {{"bulk_friction", -0.2}}), InputError);
+  CHECK_THROWS_AS(layered(s, {{"fin_body", 0.5}}), InputError);
+  CHECK_THROWS_AS(layered(s, {{"fin_body", 2.0}}), InputError);
+}
+
+TEST_CASE("one layer as the fin body equals the single body on the fins within 1%") {
+  // Periodic orbits (forward and backward ratchets at several drives): the same orbit.
+  for (const auto& [a_mm, f_hz] : {std::pair{1.1, 30.0}, {0.9, 50.0}, {0.7, 50.0}, {0.8, 70.0}, {1.9, 20.0}}) {
+    const Scenario s = at(a_mm, f_hz);
+    const Prediction one = layered(s, {{"layers", 1.0}, {"fin_body", 1.0}});
+    const Prediction body = simulate_single_body(s, {s.material.friction_pw, 0.0}, {});
+    INFO("A " << a_mm << " mm, f " << f_hz << " Hz: " << one.conveying_velocity_m_s << " vs "
+              << body.conveying_velocity_m_s);
+    REQUIRE(body.steady_period_multiple > 0);
+    REQUIRE(std::abs(body.conveying_velocity_m_s) > 1e-3);
+    CHECK(one.conveying_velocity_m_s == Approx(body.conveying_velocity_m_s).epsilon(0.01));
+  }
+  // Chaotic bouncing (no periodic orbit): two long-run means of the same motion.
+  for (double a_mm : {1.5, 2.0}) {
+    const Scenario s = at(a_mm, 30.0);
+    const Prediction one = layered(s, {{"layers", 1.0}, {"fin_body", 1.0}});
+    const Prediction body = simulate_single_body(s, {s.material.friction_pw, 0.0}, {});
+    INFO("A " << a_mm << " mm: " << one.conveying_velocity_m_s << " +- " << one.standard_error_m_s
+              << " vs " << body.conveying_velocity_m_s << " +- " << body.standard_error_m_s);
+    REQUIRE(body.steady_period_multiple == 0);
+    REQUIRE(body.standard_error_m_s > 0.0);
+    CHECK(std::abs(one.conveying_velocity_m_s - body.conveying_velocity_m_s) <=
+          3.0 * std::hypot(one.standard_error_m_s, body.standard_error_m_s));
+  }
+}
+
+TEST_CASE("the fin body carries the weight of the layers above it") {
+  // Rigid chains on a smooth floor: the three layers slide as one block whose friction is that
+  // of the whole bed's weight, i.e. as the single body. Were the upper layers' weight left off
+  // the bottom layer, its friction would hold a third of the block's inertia and it would slide
+  // much further.
+  for (double a_mm : {0.2, 0.5}) {
+    Scenario s = at(a_mm, 70.0);
+    s.trough.fins = FinProfile::smooth();
+    const Prediction block = layered(s, {{"fin_body", 1.0}, {"bulk_friction", 50.0},
+                                         {"shear_modulus_pa", 1e5}, {"chain_damping_ratio", 1.0}});
+    const Prediction body = simulate_single_body(s, {s.material.friction_pw, 0.0}, {});
+    REQUIRE(std::abs(body.conveying_velocity_m_s) > 1e-3);
+    CHECK(block.conveying_velocity_m_s == Approx(body.conveying_velocity_m_s).epsilon(0.01));
+  }
 }
