@@ -48,9 +48,6 @@ void run(DemOptionsCli& o) {
   d.periodic_width_m = units::mm_to_m(o.periodic_width_mm);
 
   validate(o.engine);
-  if (o.engine.engine == "liggghts" && d.drive_ramp_periods > 0.0)
-    throw InputError("--drive-ramp-periods = " + std::to_string(d.drive_ramp_periods) +
-                     ": the LIGGGHTS deck drives the mesh at full amplitude from t = 0; use 0 with --engine liggghts");
   const nlohmann::json r =
       o.engine.engine == "liggghts" ? run_liggghts_engine(s, d, o.run, o.engine) : dem::run_dem(s, d, o.run);
   if (o.run.quiet || r.is_null()) return;
@@ -88,7 +85,7 @@ void register_dem_command(CLI::App& app) {
   cmd->add_option("--threads", o->run.threads, "OpenMP threads, in [1, 256]")->capture_default_str()->group(g);
   cmd->add_option("--seed", o->run.seed, "Seed of the particle generation")->capture_default_str()->group(g);
   cmd->add_flag("--resume", o->run.resume, "Continue the run in --output-dir from its last checkpoint")->group(g);
-  cmd->add_option("--settled", o->run.settled_path, "Start vibrating from this settled state (settled.bin of an earlier run)")->group(g);
+  cmd->add_option("--settled", o->run.settled_path, "Start vibrating from this settled state: settled.bin of an earlier run (--engine liggghts: the settled/ folder of an earlier case)")->group(g);
   cmd->add_flag("-q,--quiet", o->run.quiet, "No progress bar and no summary")->group(g);
 
   auto* b = "Bed and trough";
