@@ -188,7 +188,8 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
   fs::create_directories(dir);
   if (o.vtk_interval_s > 0.0) fs::create_directories(dir / "vtk");
   omp_set_num_threads(o.threads);
-  const auto wall_start = std::chrono::steady_clock::now();
+  auto wall_start = std::chrono::steady_clock::now();
+  double settle_wall_s = -1.0;  // < 0: this run did not settle its bed
 
   // --- Preparation: pour and settle, save the settled state.
   if (need_settling) {
@@ -203,7 +204,11 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
     w.put(state.repose_deg);
     save_checkpoint((dir / settled_file).string(), sys, "settled", prep_hash, w.bytes());
     state.settled_from = (dir / settled_file).string();
+    settle_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   }
+  // wall_time_s is the vibration's alone, so that particle-steps/s is its rate whether or not
+  // the run settled its own bed first.
+  wall_start = std::chrono::steady_clock::now();
 
   // --- Vibration.
   if (!o.resume) {
@@ -307,6 +312,7 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
   };
   result["provenance"]["engine"] = "embedded";  // LIGGGHTS' results say "liggghts" (dem/liggghts/reader.cpp)
   if (std::isfinite(state.repose_deg)) result["repose_angle_deg"] = state.repose_deg;
+  if (settle_wall_s >= 0.0) result["settle_wall_time_s"] = settle_wall_s;
   write_file_atomically(dir / result_file, result.dump(2) + "\n");
   return result;
 }

@@ -3,9 +3,13 @@
 // resumed continues bit for bit; bad input writes nothing.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/input_error.hpp"
 #include "dem/checkpoint.hpp"
@@ -41,9 +45,23 @@ DemSettings small_settings() {
   return d;
 }
 
+// The folders of this test process, removed when it exits.
+struct ScratchFolders {
+  std::vector<fs::path> made;
+  ~ScratchFolders() {
+    std::error_code ignored;
+    for (const auto& d : made) fs::remove_all(d, ignored);
+  }
+};
+ScratchFolders scratch;
+
+// One folder per test process: ctest runs test cases in parallel processes, and several of
+// them make the shared reference run.
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vibcon_dem_test_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("vibcon_dem_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
+  scratch.made.push_back(dir);
   return dir;
 }
 
@@ -66,11 +84,16 @@ RunOptions options(const fs::path& dir, double duration_s, int threads) {
   return o;
 }
 
+// Wall time of the reference run's whole run_dem call [s].
+double reference_run_wall_s = 0.0;
+
 // One poured, settled and briefly vibrated heap on one thread, shared by the tests below.
 const fs::path& reference_run() {
   static const fs::path dir = [] {
     const fs::path d = fresh_dir("reference");
+    const auto t0 = std::chrono::steady_clock::now();
     run_dem(small_scenario(), small_settings(), options(d, 6e-3, 1));
+    reference_run_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return d;
   }();
   return dir;
@@ -167,4 +190,16 @@ TEST_CASE("a periodic-cell run reports the bed's own particle count") {
   const auto r = nlohmann::json::parse(file_text(dir / result_file));
   CHECK(r["particles_initial"].get<long>() == expected);
   CHECK(r["particles_final"].get<long>() == expected);
+}
+
+TEST_CASE("the vibration's wall time leaves out the settling, which is reported apart") {
+  const auto r = nlohmann::json::parse(file_text(reference_run() / result_file));
+  const double settle = r["settle_wall_time_s"].get<double>(), vibrate = r["wall_time_s"].get<double>();
+  INFO("settling " << settle << " s, vibration " << vibrate << " s, whole call " << reference_run_wall_s << " s");
+  CHECK(settle > 0.0);
+  CHECK(vibrate > 0.0);
+  // Counted twice, the settling would push the sum past the whole call's time.
+  CHECK(settle + vibrate <= reference_run_wall_s);
+  CHECK(r["particle_steps_per_s"].get<double>() ==
+        Approx(r["steps"].get<double>() * r["particles_final"].get<double>() / vibrate));
 }
