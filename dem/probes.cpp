@@ -97,20 +97,8 @@ Sample Probes::sample(const DemSystem& sys) const {
     for (std::size_t k = lo; k < hi; ++k) s += p.vx[order[k]];
     layer[l] = hi > lo ? s / static_cast<double>(hi - lo) - vt : 0.0;
   }
-  // Contacts from the geometry, not from the last force evaluation: a state just loaded from
-  // a checkpoint has positions but no evaluated forces yet.
   std::size_t contacts = 0;
-  const PairList& pl = sys.pairs();
-  const PeriodicBox& box = sys.box();
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::int32_t c = pl.offset[i]; c < pl.offset[i + 1]; ++c) {
-      const std::int32_t j = pl.partner[c];
-      double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-      const double dz = p.z[i] - p.z[j];
-      box.nearest_image(dx, dy);
-      const double rs = p.radius[i] + p.radius[j];
-      contacts += dx * dx + dy * dy + dz * dz < rs * rs;
-    }
+  sys.for_each_touching_pair([&](std::size_t, std::int32_t, double) { ++contacts; });
   Sample s;
   s.v = {t,
          sys.trough_x(t),

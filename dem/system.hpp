@@ -74,6 +74,23 @@ class DemSystem {
   void step();
   void set_threads(int threads) { threads_ = threads; }
 
+  // Calls f(i, j, overlap) for every listed pair whose spheres overlap now, judged from the
+  // positions alone: a state just loaded from a checkpoint has no evaluated forces yet.
+  template <class F>
+  void for_each_touching_pair(F&& f) const {
+    const Particles& p = particles_;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::int32_t c = pairs_.offset[i]; c < pairs_.offset[i + 1]; ++c) {
+        const std::int32_t j = pairs_.partner[c];
+        double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+        const double dz = p.z[i] - p.z[j];
+        box_.nearest_image(dx, dy);
+        const double rs = p.radius[i] + p.radius[j];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 < rs * rs) f(i, j, rs - std::sqrt(d2));
+      }
+  }
+
   double kinetic_energy() const;  // translation + rotation, J
   std::size_t discharged_count() const { return discharged_count_; }
   double discharged_mass() const { return discharged_mass_; }

@@ -42,26 +42,16 @@ void write_particles_vtk(const std::filesystem::path& path, const DemSystem& sys
 
 void write_contacts_vtk(const std::filesystem::path& path, const DemSystem& sys) {
   const Particles& p = sys.particles();
-  const PairList& pl = sys.pairs();
-  const PeriodicBox& box = sys.box();
   const double e_star = sys.scenario().material.effective_youngs_pp();
-  // Contacts from the geometry with their elastic (Hertz) normal force, so a snapshot of a
-  // state just loaded from a checkpoint shows its force chains too.
+  // The contacts with their elastic (Hertz) normal force, so a snapshot of a state just loaded
+  // from a checkpoint shows its force chains too.
   std::vector<std::pair<std::int32_t, std::int32_t>> lines;
   std::vector<double> force;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::int32_t c = pl.offset[i]; c < pl.offset[i + 1]; ++c) {
-      const std::int32_t j = pl.partner[c];
-      double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-      const double dz = p.z[i] - p.z[j];
-      box.nearest_image(dx, dy);
-      const double rs = p.radius[i] + p.radius[j];
-      const double delta = rs - std::sqrt(dx * dx + dy * dy + dz * dz);
-      if (delta <= 0.0) continue;
-      const double r_eff = p.radius[i] * p.radius[j] / rs;
-      lines.emplace_back(static_cast<std::int32_t>(i), j);
-      force.push_back(4.0 / 3.0 * e_star * std::sqrt(r_eff * delta) * delta);
-    }
+  sys.for_each_touching_pair([&](std::size_t i, std::int32_t j, double delta) {
+    const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+    lines.emplace_back(static_cast<std::int32_t>(i), j);
+    force.push_back(4.0 / 3.0 * e_star * std::sqrt(r_eff * delta) * delta);
+  });
   AtomicFile f(path);
   auto& out = f.stream();
   header(out, "vibcon DEM contact network (lines between centres, elastic normal force in N)");
