@@ -326,7 +326,15 @@ DemSystem::DriftOutcome DemSystem::kick_and_drift() {
   const double* __restrict ref_z = p.ref_z.data();
   const double* __restrict radius = p.radius.data();
   char* leaving_flag = leaving_.data();
-  const bool open_end = walls_.discharge_open();
+  const TroughWalls& walls = walls_;
+  // Bitwise & and | keep the tests free of branches. NaN fails every comparison, so "not
+  // inside" catches it too.
+  auto inside = [&](long i) {
+    const double xl = x[i] - X, zl = z[i] - Z, r2 = 2.0 * radius[i];
+    return (zl >= -r2) & (zl <= ceiling) & (per | ((std::abs(xl) <= hl + r2) & (std::abs(y[i]) <= hw + r2))) &
+           std::isfinite(vx[i] + vy[i] + vz[i] + wx[i] + wy[i] + wz[i]);
+  };
+  auto leaves = [&](long i) { return walls.discharged(x[i] - X); };
   parallel_blocks(n, threads_, [&](long begin, long end) {
     half_kick(p, begin, end, half, g);
     drift(begin, end, dt, x, y, z, vx, vy, vz);
@@ -338,29 +346,19 @@ DemSystem::DriftOutcome DemSystem::kick_and_drift() {
       const double ddx = x[i] - ref_x[i], ddy = y[i] - ref_y[i], ddz = z[i] - ref_z[i];
       const double d2 = ddx * ddx + ddy * ddy + ddz * ddz;
       max_d2 = d2 > max_d2 ? d2 : max_d2;
-      const double xl = x[i] - X, zl = z[i] - Z, r2 = 2.0 * radius[i];
-      // Bitwise & and | keep the sweep free of branches. NaN fails every comparison, so
-      // "not inside" catches it too.
-      const bool leave = open_end & (xl > hl);
-      const bool inside = (zl >= -r2) & (zl <= ceiling) &
-                          (per | ((std::abs(xl) <= hl + r2) & (std::abs(y[i]) <= hw + r2))) &
-                          std::isfinite(vx[i] + vy[i] + vz[i] + wx[i] + wy[i] + wz[i]);
+      const bool leave = leaves(i);
       any_leaving |= leave;
-      any_bad |= !leave & !inside;
+      any_bad |= !leave & !inside(i);
     }
     if (max_d2 > limit2) moved.store(1, std::memory_order_relaxed);
     if (!any_leaving && !any_bad) return;
     for (long i = begin; i < end; ++i) {
-      const double xl = x[i] - X, zl = z[i] - Z, r2 = 2.0 * radius[i];
-      if (open_end && xl > hl) {
+      if (leaves(i)) {
         leaving_flag[i] = 1;
         leaving.store(1, std::memory_order_relaxed);
-        continue;
+      } else if (!inside(i)) {
+        flag_min(bad, i);
       }
-      const bool inside = zl >= -r2 && zl <= ceiling &&
-                          (per || (std::abs(xl) <= hl + r2 && std::abs(y[i]) <= hw + r2)) &&
-                          std::isfinite(vx[i] + vy[i] + vz[i] + wx[i] + wy[i] + wz[i]);
-      if (!inside) flag_min(bad, i);
     }
   });
   if (bad != none) {

@@ -50,7 +50,6 @@ class TroughWalls {
   double half_width_m() const { return half_width_; }
   double cover_height_m() const { return cover_height_; }
   bool periodic() const { return periodic_; }
-  bool discharge_open() const { return discharge_open_; }
   const FinProfile& fins() const { return fins_; }
 
   // Keys of the plane walls; floor features use keys >= floor_key_base.
