@@ -2,9 +2,11 @@
 #include "dem/probes.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <cmath>
 #include <numeric>
 
+#include "core/text_file.hpp"
 #include "dem/binary_io.hpp"
 #include "dem/system.hpp"
 
@@ -17,6 +19,19 @@ const std::array<const char*, Sample::columns>& sample_column_names() {
       "discharged_mass_kg", "v_p_bottom_m_s", "v_p_middle_m_s",    "v_p_top_m_s",
       "particles",      "contacts"};
   return names;
+}
+
+void write_timeseries_csv(const std::filesystem::path& path, const std::vector<Sample>& rows) {
+  AtomicFile f(path);
+  auto& out = f.stream();
+  const auto& names = sample_column_names();
+  for (int c = 0; c < Sample::columns; ++c) out << (c ? "," : "") << names[c];
+  out << '\n' << std::setprecision(17);
+  for (const Sample& s : rows) {
+    for (int c = 0; c < Sample::columns; ++c) out << (c ? "," : "") << s.v[c];
+    out << '\n';
+  }
+  f.commit();
 }
 
 Probes::Probes(std::size_t initial_count, double period_s, int transient_periods)

@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct Sample {
   std::array<double, columns> v{};
 };
 const std::array<const char*, Sample::columns>& sample_column_names();
+// The time series as CSV (header of column names, full precision), written atomically: the
+// one format both DEM engines leave in a run folder.
+void write_timeseries_csv(const std::filesystem::path& path, const std::vector<Sample>& rows);
 
 class Probes {
  public:

@@ -120,19 +120,6 @@ struct RunState {
   }
 };
 
-void write_timeseries(const fs::path& path, const std::vector<Sample>& rows) {
-  AtomicFile f(path);
-  auto& out = f.stream();
-  const auto& names = sample_column_names();
-  for (int c = 0; c < Sample::columns; ++c) out << (c ? "," : "") << names[c];
-  out << '\n' << std::setprecision(17);
-  for (const Sample& s : rows) {
-    for (int c = 0; c < Sample::columns; ++c) out << (c ? "," : "") << s.v[c];
-    out << '\n';
-  }
-  f.commit();
-}
-
 std::string vtk_name(const char* what, std::uint64_t index) {
   std::ostringstream n;
   n << what << '_' << std::setw(6) << std::setfill('0') << index << ".vtk";
@@ -252,7 +239,7 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
       if (n_ckpt && k % n_ckpt == 0) {
         state.wall_time_s = elapsed_wall();
         save_checkpoint(ckpt_path.string(), sys, "vibrating", vib_hash, state.save(probes));
-        write_timeseries(dir / timeseries_file, state.rows);
+        write_timeseries_csv(dir / timeseries_file, state.rows);
         last_good_checkpoint = sys.time();
       }
       if ((k & 255) == 0) bar.update(sys.time(), progress_detail(sys.time(), k));
@@ -269,7 +256,7 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
   bar.finish();
   state.wall_time_s = elapsed_wall();
   if (n_ckpt) save_checkpoint(ckpt_path.string(), sys, "vibrating", vib_hash, state.save(probes));
-  write_timeseries(dir / timeseries_file, state.rows);
+  write_timeseries_csv(dir / timeseries_file, state.rows);
 
   // --- Result.
   const Probes::Stats st = probes.measured();

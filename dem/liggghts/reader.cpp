@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <numeric>
 #include <regex>
 #include <sstream>
@@ -178,19 +177,6 @@ Sample sample_of(const Frame& f, double t, const Scenario& s, double discharged_
   return row;
 }
 
-void write_series(const fs::path& path, const std::vector<Sample>& rows) {
-  AtomicFile f(path);
-  auto& out = f.stream();
-  const auto& names = sample_column_names();
-  for (int c = 0; c < Sample::columns; ++c) out << (c ? "," : "") << names[c];
-  out << '\n' << std::setprecision(17);
-  for (const Sample& r : rows) {
-    for (int c = 0; c < Sample::columns; ++c) out << (c ? "," : "") << r.v[c];
-    out << '\n';
-  }
-  f.commit();
-}
-
 }  // namespace
 
 nlohmann::json read_case(const fs::path& dir) {
@@ -271,7 +257,7 @@ nlohmann::json read_case(const fs::path& dir) {
     rows.push_back(sample_of(f, t, s, discharged_mass, period_vc.empty() ? 0.0 : period_vc.back(), st.mean));
     particles_final = f.rows.size();
   }
-  write_series(dir / timeseries_file, rows);
+  write_timeseries_csv(dir / timeseries_file, rows);
 
   const PeriodStats st = period_stats(period_vc, transient);
   const FlowState flow = classify_flow(st.mean);
