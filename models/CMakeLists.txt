@@ -2,6 +2,7 @@
 add_library(vibcon_models
   contact_path.cpp
   cvode_integrator.cpp
+  film_flow.cpp
   fin_body.cpp
   layered.cpp
   oblique.cpp

@@ -30,6 +30,7 @@
 #include "core/input_error.hpp"
 #include "core/units.hpp"
 #include "models/cvode_integrator.hpp"
+#include "models/film_flow.hpp"
 #include "models/fin_body.hpp"
 #include "models/single_body.hpp"
 
@@ -63,6 +64,17 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
        "bottom layer: 0 the ratchet of a bed over sand-filled valleys, 1 the single body on the "
        "bare fin path (whole number)",
        0.0, 1.0, 0.0, true},
+      // The fluidised film (models/film_flow): off by default (fluidity 0), so the chains alone
+      // are the layered model; a calibration against DEM turns it on.
+      {"floor_drag_hz", "1/s", "rate-dependent drag of the sliding bottom layer per unit mass (0: Coulomb only)",
+       0.0, 1e5, 0.0},
+      {"film_fluidity", "1", "fluidised film: viscosity nu = d A omega / fluidity (0: no film)",
+       0.0, 1000.0, 0.0},
+      {"film_onset_lift", "1",
+       "fin lift Gamma (tan beta + 1 / tan alpha) / 2 at which the fluidised film starts", 0.0,
+       50.0, 1.0},
+      {"film_span_lift", "1", "fin lift above the onset at which the whole bed is fluidised",
+       0.01, 50.0, 1.0},
   };
 }
 
@@ -83,6 +95,7 @@ double sign_of(Slip s) { return static_cast<double>(static_cast<int>(s)); }
 struct Setup {
   int n;
   double m, K, C, mu_b;
+  double floor_drag = 0.0;  // rate-dependent resistance of the sliding bottom layer [1/s]
   RatchetLaw floor;
   bool fin_body = false;  // bottom layer: the fin body on the fin path instead of the ratchet
   BodyContact body{0.0, 0.0};
@@ -193,7 +206,7 @@ void LayeredSimulation::rhs(double t, const double* y, double* yd) const {
       const double s = sign_of(modes_[0]);
       const double mu = s > 0.0 ? k_.floor.forward : k_.floor.backward;
       yd[ix(0)] = y[iu(0)];
-      yd[iu(0)] = a + (above - s * mu * load(0, t)) / k_.m;
+      yd[iu(0)] = a + (above - s * mu * load(0, t)) / k_.m - k_.floor_drag * y[iu(0)];
       continue;
     }
     yd[ix(k)] = y[iu(k)];
@@ -481,6 +494,35 @@ Prediction LayeredSimulation::run() {
   return pred;
 }
 
+// The bed's velocities with the fluidised film (models/film_flow) from the chains' layer
+// velocities; the trajectory's layer columns move by each layer's steady film correction.
+void add_film_flow(const Scenario& s, double depth, const FilmFlowLaw& law, Prediction& pred) {
+  const int n = static_cast<int>(pred.extra.at("layers"));
+  auto key = [](int k) { return "layer" + std::to_string(k + 1) + "_vc_mm_s"; };
+  std::vector<double> chains(n);
+  for (int k = 0; k < n; ++k) chains[k] = pred.extra.at(key(k)) * 1e-3;
+  const FilmFlow film = film_flow(s, depth, chains, law);
+  pred.extra["film_lift"] = film.lift;
+  pred.extra["film_fraction"] = film.fluid_fraction;
+  pred.extra["film_viscosity_m2_s"] = film.viscosity_m2_s;
+  pred.extra["film_base_velocity_mm_s"] = film.base_velocity_m_s * 1e3;
+  if (film.fluid_fraction == 0.0) return;
+  for (int k = 0; k < n; ++k) {
+    const double shift_mm_s = (film.layer_mean_m_s[k] - chains[k]) * 1e3;
+    pred.extra[key(k)] += shift_mm_s;
+    for (auto& row : pred.trajectory.rows) {
+      row[3 + k] += shift_mm_s;
+      row[3 + n + k] += shift_mm_s;
+    }
+  }
+  if (!s.trough.fins.is_smooth())
+    pred.tips_crossed_per_period +=
+        (film.layer_mean_m_s[0] - chains[0]) * s.drive.period_s() / s.trough.fins.pitch_m();
+  pred.conveying_velocity_m_s = film.bed_mean_m_s;
+  pred.state = classify_flow(pred.conveying_velocity_m_s);
+  pred.conveying_rate_per_s = conveying_rate_per_s(pred.conveying_velocity_m_s, s);
+}
+
 }  // namespace
 
 Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& values,
@@ -499,6 +541,7 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   setup.K = p.at("shear_modulus_pa") / thickness;
   setup.C = 2.0 * p.at("chain_damping_ratio") * std::sqrt(setup.K * setup.m);
   setup.mu_b = p.at("bulk_friction");
+  setup.floor_drag = p.at("floor_drag_hz");
   setup.floor = ratchet_law(s.trough.fins, p.at("wall_friction_factor") * s.material.friction_pw,
                             p.at("tip_shear_friction"));
   const double fin_body = p.at("fin_body");
@@ -508,9 +551,12 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   // Restitution 0, the single body's default: a granular lump hitting a face keeps no normal
   // velocity.
   setup.body = {p.at("wall_friction_factor") * s.material.friction_pw, 0.0};
+  const FilmFlowLaw film_law{p.at("film_fluidity"), p.at("film_onset_lift"),
+                             p.at("film_span_lift")};
   LayeredSimulation sim(s, setup, options);
   Prediction pred = sim.run();
   pred.model = name();
+  add_film_flow(s, depth, film_law, pred);
   pred.extra["chain_frequency_hz"] = std::sqrt(setup.K / setup.m) / (2.0 * units::pi);
   if (!setup.fin_body) {
     pred.extra["floor_forward_friction"] = setup.floor.forward;

@@ -104,6 +104,24 @@ TEST_CASE("v_c falls as the bed grows deeper and as theta grows") {
   }
 }
 
+TEST_CASE("the floor drag slows the slip of the ratchet monotonically and leaves a bed at rest alone") {
+  const Scenario s = at(0.4, 70.0);
+  double last = 1e9, free_slip = 0.0;
+  for (double drag : {0.0, 300.0, 3000.0, 30000.0, 1e5}) {
+    const double v = layer_vc(layered(s, {{"floor_drag_hz", drag}}), 1);
+    INFO("floor drag " << drag << " /s: bottom layer " << v << " mm/s");
+    CHECK(v < last);
+    if (drag == 0.0) free_slip = v;
+    last = v;
+  }
+  CHECK(free_slip > 5.0);
+  CHECK(last < 0.1 * free_slip);  // drag >> omega: the bottom layer barely slips
+  // Below the ratchet's onset the floor never slides, so the drag changes nothing.
+  const Scenario still = at(0.02, 40.0);
+  CHECK(layered(still, {{"floor_drag_hz", 3000.0}}).conveying_velocity_m_s ==
+        layered(still).conveying_velocity_m_s);
+}
+
 TEST_CASE("layered: halving the tolerances changes v_c by less than 1%") {
   PredictOptions fine;
   fine.relative_tolerance *= 0.5;
@@ -124,6 +142,9 @@ TEST_CASE("layered: bad parameters are InputErrors") {
   CHECK_THROWS_AS(layered(s, {{"bulk_friction", -0.2}}), InputError);
   CHECK_THROWS_AS(layered(s, {{"fin_body", 0.5}}), InputError);
   CHECK_THROWS_AS(layered(s, {{"fin_body", 2.0}}), InputError);
+  CHECK_THROWS_AS(layered(s, {{"floor_drag_hz", -1.0}}), InputError);
+  CHECK_THROWS_AS(layered(s, {{"film_fluidity", -1.0}}), InputError);
+  CHECK_THROWS_AS(layered(s, {{"film_span_lift", 0.0}}), InputError);
 }
 
 TEST_CASE("one layer as the fin body equals the single body on the fins within 1%") {
