@@ -40,37 +40,57 @@ FitReport analyse_fit(const FitProblem& p, const FitResult& r, const FitSettings
   for (const auto& s : slots) (s.kind == ResidualKind::Velocity ? rep.velocity_residuals : rep.state_residuals)++;
   const size_t n = r.u.size();
   const Eigen::MatrixXd J = jacobian(p, r, settings.threads);
-  const Eigen::MatrixXd JtJ = J.transpose() * J;
 
   // Degrees of freedom from the velocity residuals: a satisfied state residual carries no
   // information about the parameters' scatter.
   const int dof = rep.velocity_residuals - static_cast<int>(n);
   rep.residual_variance = dof > 0 ? r.cost / dof : nan;
 
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(JtJ);
-  const double largest = eig.eigenvalues().cwiseAbs().maxCoeff();
-  const bool singular = !(eig.eigenvalues().minCoeff() > 1e-10 * largest) || largest == 0.0;
+  // The identifiable subset: drop, one at a time, the parameter that dominates the flattest
+  // direction of the column-normalised J^T J until the rest is well conditioned, so one
+  // parameter the data do not see (a locked chain's friction, a bound) leaves the others'
+  // standard errors intact.
+  std::vector<Eigen::Index> kept;
+  for (size_t a = 0; a < n; ++a)
+    if (J.col(a).norm() > 0.0) kept.push_back(static_cast<Eigen::Index>(a));
+  Eigen::MatrixXd inv;  // (J^T J)^-1 over the kept parameters
+  while (!kept.empty()) {
+    Eigen::MatrixXd Jk(J.rows(), static_cast<Eigen::Index>(kept.size()));
+    for (size_t c = 0; c < kept.size(); ++c) Jk.col(c) = J.col(kept[c]);
+    const Eigen::VectorXd scale = Jk.colwise().norm().transpose();
+    const Eigen::MatrixXd Jn = Jk * scale.cwiseInverse().asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Jn.transpose() * Jn);
+    if (eig.eigenvalues().minCoeff() > 1e-10 * eig.eigenvalues().maxCoeff()) {
+      inv = (Jk.transpose() * Jk).inverse();
+      break;
+    }
+    Eigen::Index worst = 0;
+    eig.eigenvectors().col(0).cwiseAbs().maxCoeff(&worst);
+    kept.erase(kept.begin() + worst);
+  }
   Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(n, n, nan);
-  if (!singular) cov = rep.residual_variance * JtJ.inverse();
+  for (size_t a = 0; a < kept.size(); ++a)
+    for (size_t b = 0; b < kept.size(); ++b)
+      cov(kept[a], kept[b]) = rep.residual_variance * inv(a, b);
   rep.correlation = Eigen::MatrixXd::Constant(n, n, nan);
   for (size_t a = 0; a < n; ++a) {
     const FreeSpec& f = p.space.free[a];
-    const bool dead = J.col(a).norm() == 0.0;
-    if (dead || singular) rep.unidentifiable.push_back(f.name);
-    const double se = singular ? nan : std::sqrt(cov(a, a));
+    const bool identified = std::find(kept.begin(), kept.end(), a) != kept.end();
+    if (!identified) rep.unidentifiable.push_back(f.name);
+    const double se = identified ? std::sqrt(cov(a, a)) : nan;
     rep.estimates.push_back({f.name, f.unit, r.values.at(f.name), se, f.lower, f.upper,
                              r.u[a] < 1e-3 || r.u[a] > 1.0 - 1e-3});
     for (size_t b = 0; b < n; ++b)
-      if (!singular) rep.correlation(a, b) = cov(a, b) / std::sqrt(cov(a, a) * cov(b, b));
+      if (identified && std::isfinite(cov(b, b)))
+        rep.correlation(a, b) = cov(a, b) / std::sqrt(cov(a, a) * cov(b, b));
   }
-  if (singular && rep.unidentifiable.size() == 0)
-    for (const auto& f : p.space.free) rep.unidentifiable.push_back(f.name);
 
   // Hat-matrix diagonal for the PRESS leave-one-out errors.
   Eigen::VectorXd hat = Eigen::VectorXd::Constant(J.rows(), nan);
-  if (!singular) {
-    const Eigen::MatrixXd inv = JtJ.inverse();
-    for (Eigen::Index i = 0; i < J.rows(); ++i) hat(i) = J.row(i) * inv * J.row(i).transpose();
+  if (!kept.empty()) {
+    Eigen::MatrixXd Jk(J.rows(), static_cast<Eigen::Index>(kept.size()));
+    for (size_t c = 0; c < kept.size(); ++c) Jk.col(c) = J.col(kept[c]);
+    for (Eigen::Index i = 0; i < J.rows(); ++i) hat(i) = Jk.row(i) * inv * Jk.row(i).transpose();
   }
 
   double ss_res = 0.0, ss_tot = 0.0, wsum = 0.0, wmean = 0.0, sq = 0.0, loo_sq = 0.0;

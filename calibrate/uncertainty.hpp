@@ -3,7 +3,9 @@
 // residuals, so this is the s^2 (J^T W J)^-1 of the unweighted ones), their standard errors and
 // correlations, R^2 of v_c, and the leave-one-out error of every velocity point by the
 // linearised PRESS formula e_i / (1 - h_ii), h the diagonal of the hat matrix J (J^T J)^-1 J^T.
-// A parameter the data do not determine (a singular J^T J) gets no standard error and is named.
+// A parameter the data do not determine (the one dominating the flattest direction of a
+// singular J^T J, dropped until the rest is well conditioned) gets no standard error and is
+// named; the others keep theirs, computed over the identified subset.
 #pragma once
 #include <string>
 #include <vector>

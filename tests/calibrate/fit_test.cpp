@@ -60,6 +60,28 @@ TEST_CASE("recovery: synthetic layered-model data are fitted back within the rep
   CHECK(rep.r_squared > 0.9);
 }
 
+TEST_CASE("a parameter the data do not see is named and leaves the uncertainty of the others intact",
+          "[calibrate][fit]") {
+  // Every point lies below the film's onset (fixed at a fin lift of 10), so the film's fluidity moves
+  // no residual: it alone is unidentifiable, and bulk_friction keeps its standard error.
+  const Model& m = find_model("layered");
+  const double truth = 0.4;
+  auto points = test::synthetic_points(m, resolve_parameters(m, {{"bulk_friction", truth}}),
+                                       operating_points, 0.05e-3, 11);
+  FitProblem p = problem_for(points);
+  p.space = make_parameter_space(m, {"bulk_friction", "film_fluidity"}, {},
+                                 {"film_onset_lift=10"});
+  const FitSettings s = small_budget();
+  const FitReport rep = analyse_fit(p, fit(p, s), s);
+  REQUIRE(rep.unidentifiable == std::vector<std::string>{"film_fluidity"});
+  REQUIRE(rep.estimates.size() == 2);
+  CHECK(std::isnan(rep.estimates[1].standard_error));
+  const auto& e = rep.estimates[0];
+  REQUIRE(std::isfinite(e.standard_error));
+  CHECK(std::abs(e.value - truth) <= 3.0 * e.standard_error);
+  CHECK(std::isfinite(rep.loo_rms_error_m_s));
+}
+
 TEST_CASE("a point with a huge spread barely moves the fit but the same point with a small one does",
           "[calibrate][fit]") {
   const Model& m = find_model("layered");
