@@ -129,7 +129,7 @@ Calibration read_calibration(const std::string& path, const Model& model) {
     given[name] = value.get<double>();
   }
   try {
-    return {m, path, resolve_parameters(model, given)};
+    return {m, path, path, resolve_parameters(model, given)};
   } catch (const InputError& e) {
     throw InputError("--calibration " + path + ": " + e.what());
   }
@@ -143,7 +143,10 @@ std::optional<Calibration> shipped_calibration(const Model& model) {
   const std::string path = shipped_calibration_path(model.name());
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return std::nullopt;
-  return read_calibration(path, model);
+  Calibration c = read_calibration(path, model);
+  // The data folder's own location says nothing to a reader of the report.
+  c.label = "shipped calibrations/" + model.name() + ".json";
+  return c;
 }
 
 }  // namespace vibcon::calibrate

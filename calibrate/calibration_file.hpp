@@ -27,6 +27,7 @@ nlohmann::json calibration_to_json(const FitProblem& problem, const FitResult& r
 struct Calibration {
   std::string model;
   std::string path;
+  std::string label;  // for reports and provenance: the path, or "shipped calibrations/<model>.json"
   ParameterValues parameters;
 };
 

@@ -35,7 +35,7 @@ VerifySummary verify_model(const Model& model, const ParameterValues& params, co
   s.model = model.name();
   s.calibration = calibration;
   std::vector<double> errors, times, ratios;
-  int within = 0, agree = 0;
+  int within = 0, noise = 0, agree = 0;
   for (const DataPoint& p : points) {
     const auto t0 = std::chrono::steady_clock::now();
     const Prediction pred = model.predict(p.scenario, params, options);
@@ -44,9 +44,11 @@ VerifySummary verify_model(const Model& model, const ParameterValues& params, co
     r.id = p.id;
     r.dem_m_s = *p.velocity_m_s;
     r.dem_spread_m_s = p.velocity_spread_m_s;
+    r.dem_standard_error_m_s = mean_sigma(p.velocity_spread_m_s, p.periods);
     r.model_m_s = pred.conveying_velocity_m_s;
     r.error_m_s = r.model_m_s - r.dem_m_s;
     r.within_goal = within_goal(r.model_m_s, r.dem_m_s);
+    r.within_noise = std::abs(r.error_m_s) <= 2.0 * r.dem_standard_error_m_s;
     r.dem_state = p.allowed_states.empty() ? classify_flow(r.dem_m_s) : p.allowed_states.front();
     r.model_state = classify_flow(r.model_m_s);
     r.state_ok = r.dem_state == r.model_state;
@@ -56,6 +58,7 @@ VerifySummary verify_model(const Model& model, const ParameterValues& params, co
     times.push_back(t);
     if (r.dem_time_s > 0.0 && t > 0.0) ratios.push_back(r.dem_time_s / t);
     within += r.within_goal;
+    noise += r.within_noise;
     agree += r.state_ok;
     s.rows.push_back(r);
   }
@@ -63,6 +66,7 @@ VerifySummary verify_model(const Model& model, const ParameterValues& params, co
   s.median_abs_error_m_s = median(errors);
   s.worst_abs_error_m_s = errors.empty() ? std::nan("") : *std::max_element(errors.begin(), errors.end());
   s.within_goal_rate = n > 0 ? within / n : std::nan("");
+  s.within_noise_rate = n > 0 ? noise / n : std::nan("");
   s.state_agreement_rate = n > 0 ? agree / n : std::nan("");
   s.median_model_time_s = median(times);
   s.median_time_ratio = median(ratios);

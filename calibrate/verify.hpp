@@ -1,7 +1,8 @@
 // Verification: calibrated models against DEM points they were not fitted to. Per point the
 // DEM v_c and spread, the model's v_c, the error, whether the states agree, and both times;
 // per model the median and worst |error|, the share within the goal (20 % or 0.5 mm/s,
-// whichever is larger), the state agreement rate and the DEM/model time ratio.
+// whichever is larger), the share within the DEM's own noise (2 standard errors of its mean),
+// the state agreement rate and the DEM/model time ratio.
 #pragma once
 #include <string>
 #include <vector>
@@ -14,9 +15,11 @@ namespace vibcon::calibrate {
 struct VerifyRow {
   std::string id;
   double dem_m_s, dem_spread_m_s;
+  double dem_standard_error_m_s;  // of the DEM's mean: spread / sqrt(periods)
   double model_m_s;
   double error_m_s;   // model - DEM
   bool within_goal;
+  bool within_noise;  // |error| <= 2 DEM standard errors
   FlowState dem_state, model_state;
   bool state_ok;
   double dem_time_s, model_time_s;
@@ -27,7 +30,7 @@ struct VerifySummary {
   std::string calibration;  // file used, or "defaults"
   std::vector<VerifyRow> rows;
   double median_abs_error_m_s = 0.0, worst_abs_error_m_s = 0.0;
-  double within_goal_rate = 0.0, state_agreement_rate = 0.0;
+  double within_goal_rate = 0.0, within_noise_rate = 0.0, state_agreement_rate = 0.0;
   double median_model_time_s = 0.0, median_time_ratio = 0.0;  // DEM / model
 };
 

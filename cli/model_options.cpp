@@ -30,7 +30,7 @@ std::optional<calibrate::Calibration> calibration_of(const ModelOptions& o, cons
 
 std::string chosen_calibration(const ModelOptions& o, const Model& model) {
   const auto c = calibration_of(o, model);
-  return c ? c->path : "model defaults";
+  return c ? c->label : "model defaults";
 }
 
 const Model& chosen_model(const ModelOptions& o) { return find_model(o.model); }

@@ -42,17 +42,18 @@ std::string calibration_for(const VerifyOptionsCli& o, const std::string& model)
 void print_summary(const calibrate::VerifySummary& s) {
   auto mm = [](double v) { return units::m_to_mm(v); };
   std::printf("\n%s model (%s)\n", s.model.c_str(), s.calibration.c_str());
-  std::printf("  %-14s %10s %8s %10s %9s %5s %6s %6s %10s %10s\n", "point", "DEM mm/s", "spread", "model",
-              "error", "goal", "states", "agree", "DEM s", "model ms");
+  std::printf("  %-14s %10s %8s %7s %10s %9s %5s %5s %6s %6s %10s %10s\n", "point", "DEM mm/s", "spread", "se",
+              "model", "error", "goal", "2se", "states", "agree", "DEM s", "model ms");
   for (const auto& r : s.rows)
-    std::printf("  %-14s %+10.3f %8.3f %+10.3f %+9.3f %5s %3d>%-2d %6s %10.1f %10.2f\n", r.id.c_str(), mm(r.dem_m_s),
-                mm(r.dem_spread_m_s), mm(r.model_m_s), mm(r.error_m_s), r.within_goal ? "yes" : "no",
+    std::printf("  %-14s %+10.3f %8.3f %7.3f %+10.3f %+9.3f %5s %5s %3d>%-2d %6s %10.1f %10.2f\n", r.id.c_str(),
+                mm(r.dem_m_s), mm(r.dem_spread_m_s), mm(r.dem_standard_error_m_s), mm(r.model_m_s),
+                mm(r.error_m_s), r.within_goal ? "yes" : "no", r.within_noise ? "yes" : "no",
                 state_number(r.dem_state), state_number(r.model_state), r.state_ok ? "yes" : "NO", r.dem_time_s,
                 1e3 * r.model_time_s);
-  std::printf("  summary: median |error| %.3f mm/s, worst %.3f mm/s, within goal %.0f %%, states agree %.0f %%, "
-              "model %.2f ms per point, DEM/model time %.3g\n",
+  std::printf("  summary: median |error| %.3f mm/s, worst %.3f mm/s, within goal %.0f %%, within 2 DEM se %.0f %%, "
+              "states agree %.0f %%, model %.2f ms per point, DEM/model time %.3g\n",
               mm(s.median_abs_error_m_s), mm(s.worst_abs_error_m_s), 100 * s.within_goal_rate,
-              100 * s.state_agreement_rate, 1e3 * s.median_model_time_s, s.median_time_ratio);
+              100 * s.within_noise_rate, 100 * s.state_agreement_rate, 1e3 * s.median_model_time_s, s.median_time_ratio);
 }
 
 void run(const VerifyOptionsCli& o) {
@@ -74,9 +75,9 @@ void run(const VerifyOptionsCli& o) {
     const std::string file = calibration_for(o, m->name());
     if (!file.empty()) {
       const auto c = calibrate::read_calibration(file, *m);
-      params.push_back({c.parameters, c.path});
+      params.push_back({c.parameters, c.label});
     } else if (const auto c = calibrate::shipped_calibration(*m)) {
-      params.push_back({c->parameters, c->path});
+      params.push_back({c->parameters, c->label});
     } else {
       params.push_back({resolve_parameters(*m, {}), "model defaults, no shipped calibration"});
     }
@@ -102,13 +103,14 @@ void run(const VerifyOptionsCli& o) {
       nlohmann::json rows = nlohmann::json::array();
       for (const auto& r : s.rows)
         rows.push_back({{"id", r.id}, {"dem_v_c_mm_s", units::m_to_mm(r.dem_m_s)}, {"dem_spread_mm_s", units::m_to_mm(r.dem_spread_m_s)},
+                        {"dem_standard_error_mm_s", units::m_to_mm(r.dem_standard_error_m_s)},
                         {"model_v_c_mm_s", units::m_to_mm(r.model_m_s)}, {"error_mm_s", units::m_to_mm(r.error_m_s)},
-                        {"within_goal", r.within_goal}, {"dem_state", state_number(r.dem_state)},
+                        {"within_goal", r.within_goal}, {"within_2_dem_se", r.within_noise}, {"dem_state", state_number(r.dem_state)},
                         {"model_state", state_number(r.model_state)}, {"dem_time_s", r.dem_time_s}, {"model_time_s", r.model_time_s}});
       j["models"].push_back({{"model", s.model}, {"calibration", s.calibration}, {"rows", rows},
                              {"median_abs_error_mm_s", units::m_to_mm(s.median_abs_error_m_s)},
                              {"worst_abs_error_mm_s", units::m_to_mm(s.worst_abs_error_m_s)},
-                             {"within_goal_rate", s.within_goal_rate}, {"state_agreement_rate", s.state_agreement_rate},
+                             {"within_goal_rate", s.within_goal_rate}, {"within_2_dem_se_rate", s.within_noise_rate}, {"state_agreement_rate", s.state_agreement_rate},
                              {"median_model_time_s", s.median_model_time_s}, {"median_dem_to_model_time_ratio", s.median_time_ratio}});
     }
     j["provenance"] = provenance(points.front().scenario, 0);
@@ -121,7 +123,9 @@ void run(const VerifyOptionsCli& o) {
     for (const auto& s : summaries) {
       dat << "# " << s.model << "\n";
       for (const auto& r : s.rows) {
-        dat << units::m_to_mm(r.dem_m_s) << ' ' << units::m_to_mm(r.model_m_s) << ' ' << units::m_to_mm(r.dem_spread_m_s) << "\n";
+        // Error bars: 2 standard errors of the DEM's mean, the band the model can hope to hit.
+        dat << units::m_to_mm(r.dem_m_s) << ' ' << units::m_to_mm(r.model_m_s) << ' '
+            << 2.0 * units::m_to_mm(r.dem_standard_error_m_s) << "\n";
         lo = std::min({lo, units::m_to_mm(r.dem_m_s), units::m_to_mm(r.model_m_s)});
         hi = std::max({hi, units::m_to_mm(r.dem_m_s), units::m_to_mm(r.model_m_s)});
       }
@@ -129,7 +133,7 @@ void run(const VerifyOptionsCli& o) {
     }
     write_file_atomically(data_path, dat.str());
     const double pad = 0.05 * (hi - lo + 1.0);
-    body << "set title 'model v_c against held-out DEM v_c'\nset xlabel 'DEM v_c [mm/s]'\nset ylabel 'model v_c [mm/s]'\n"
+    body << "set title 'model v_c against held-out DEM v_c (DEM: 2 standard errors)'\nset xlabel 'DEM v_c [mm/s]'\nset ylabel 'model v_c [mm/s]'\n"
          << "set key top left\nset grid\nset xrange [" << lo - pad << ":" << hi + pad << "]\nset yrange [" << lo - pad
          << ":" << hi + pad << "]\nplot x title 'parity' lc rgb 'gray' dt 2";
     for (size_t k = 0; k < summaries.size(); ++k)

@@ -3,4 +3,5 @@ vibcon_add_test_suite(calibrate_tests
   dataset_test.cpp
   fit_test.cpp
   objective_test.cpp
+  verify_test.cpp
   LIBS vibcon_calibrate)

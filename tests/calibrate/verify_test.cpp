@@ -1,0 +1,65 @@
+// Verification arithmetic: a model checked against its own predictions has no error and agrees
+// everywhere; a known offset shows up as that error, outside the goal and the DEM's noise; the
+// goal's bound is max(20 %, 0.5 mm/s).
+#include <catch2/catch.hpp>
+
+#include "calibrate/verify.hpp"
+#include "calibrate_test_support.hpp"
+
+using namespace vibcon;
+using namespace vibcon::calibrate;
+
+namespace {
+const std::vector<std::pair<double, double>> drives = {{0.2, 40}, {0.4, 40}, {0.4, 50}, {0.3, 60}};
+}
+
+TEST_CASE("verify: a model against its own predictions has no error and agrees everywhere",
+          "[calibrate][verify]") {
+  const Model& m = find_model("layered");
+  const ParameterValues p = resolve_parameters(m, {});
+  auto points = test::synthetic_points(m, p, drives, 0.0, 1);
+  for (auto& d : points) d.velocity_spread_m_s = 0.1e-3;
+  const VerifySummary s = verify_model(m, p, "test", points, PredictOptions{});
+  REQUIRE(s.rows.size() == drives.size());
+  for (const auto& r : s.rows) {
+    CHECK(r.error_m_s == 0.0);
+    CHECK(r.within_goal);
+    CHECK(r.within_noise);
+    CHECK(r.state_ok);
+    CHECK(r.model_time_s > 0.0);
+  }
+  CHECK(s.median_abs_error_m_s == 0.0);
+  CHECK(s.within_goal_rate == 1.0);
+  CHECK(s.state_agreement_rate == 1.0);
+}
+
+TEST_CASE("verify: a known offset is the error, outside the goal and the noise", "[calibrate][verify]") {
+  const Model& m = find_model("layered");
+  const ParameterValues p = resolve_parameters(m, {});
+  auto points = test::synthetic_points(m, p, drives, 0.0, 1);
+  // DEM 1 mm/s above the model, mean known to 0.1 mm/s (spread 0.4 over 16 periods).
+  for (auto& d : points) {
+    *d.velocity_m_s += 1e-3;
+    d.velocity_spread_m_s = 0.4e-3;
+    d.periods = 16;
+  }
+  const VerifySummary s = verify_model(m, p, "test", points, PredictOptions{});
+  for (const auto& r : s.rows) {
+    CHECK(r.error_m_s == Approx(-1e-3).epsilon(1e-9));
+    CHECK(r.dem_standard_error_m_s == Approx(0.1e-3));
+    CHECK_FALSE(r.within_noise);
+    CHECK(r.within_goal == (std::abs(r.dem_m_s) >= 5e-3));
+  }
+  CHECK(s.median_abs_error_m_s == Approx(1e-3).epsilon(1e-9));
+  CHECK(s.worst_abs_error_m_s == Approx(1e-3).epsilon(1e-9));
+  CHECK(s.within_noise_rate == 0.0);
+}
+
+TEST_CASE("verify: the goal is 20 % of the DEM value or 0.5 mm/s, whichever is larger",
+          "[calibrate][verify]") {
+  CHECK(within_goal(1.45e-3, 1.0e-3));
+  CHECK_FALSE(within_goal(1.55e-3, 1.0e-3));
+  CHECK(within_goal(-9.9e-3, -12.0e-3));   // 2.1 <= 2.4
+  CHECK_FALSE(within_goal(-9.5e-3, -12.0e-3));
+  CHECK(within_goal(0.0, 0.4e-3));
+}
