@@ -204,13 +204,16 @@ TEST_CASE("two engines, or two LIGGGHTS versions, never share a cache entry", "[
 }
 
 TEST_CASE("the embedded engine's cache keys are those of the shipped reference cache", "[calibrate][campaign]") {
-  // Adding engines must not orphan data/dem-cache/: every point of the reference campaign
+  // Adding engines must not orphan data/dem-cache/: every point of the shipped campaigns
   // still finds its finished run there.
-  const CampaignDesign d = read_campaign("data/campaigns/reference.toml");
-  REQUIRE(d.points.size() == 28);
-  for (const CampaignPoint& p : d.points) {
-    INFO(p.id);
-    CHECK(fs::exists(fs::path("data/dem-cache") / cache_key(d, p, embedded_engine()) / "result.json"));
+  for (const auto& [file, count] : {std::pair{"data/campaigns/reference.toml", size_t{26}},
+                                    std::pair{"data/campaigns/verification.toml", size_t{10}}}) {
+    const CampaignDesign d = read_campaign(file);
+    REQUIRE(d.points.size() == count);
+    for (const CampaignPoint& p : d.points) {
+      INFO(file << ": " << p.id);
+      CHECK(fs::exists(fs::path("data/dem-cache") / cache_key(d, p, embedded_engine()) / "result.json"));
+    }
   }
 }
 

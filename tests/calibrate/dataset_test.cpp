@@ -76,7 +76,10 @@ TEST_CASE("the DEM engine of a dataset comes from its provenance", "[calibrate][
   CHECK(dataset_dem_engine(parse_dataset(j, "mem")).empty());  // not from a campaign
   CHECK(dataset_dem_engine(read_dataset(data_file("datasets/paper-facts.json").string())).empty());
   // A campaign's dataset made before engines were recorded.
-  CHECK(dataset_dem_engine(read_dataset(data_file("datasets/reference-dem.json").string())) == "embedded");
+  j["provenance"] = {{"campaign", "c.toml"}};
+  CHECK(dataset_dem_engine(parse_dataset(j, "mem")) == "embedded");
+  // The shipped reference dataset names the embedded engine and its version.
+  CHECK(dataset_dem_engine(read_dataset(data_file("datasets/reference-dem.json").string())) == "embedded 0.1.0");
   j["provenance"] = {{"campaign", "c.toml"}, {"engine", "liggghts"}, {"engine_version", "LIGGGHTS-PUBLIC 3.8.0"}};
   CHECK(dataset_dem_engine(parse_dataset(j, "mem")) == "liggghts LIGGGHTS-PUBLIC 3.8.0");
 }
