@@ -28,11 +28,14 @@ double dense_velocity(double z, double thickness, const std::vector<double>& v) 
 }
 }  // namespace
 
-double fin_lift(const Scenario& s) {
-  const FinProfile& f = s.trough.fins;
-  if (f.is_smooth()) return 0.0;
-  return vibration_strength(s) * 0.5 * (f.tan_beta() + 1.0 / f.tan_alpha());
+namespace {
+// The fins' lift per unit Gamma: (tan(beta) + 1 / tan(alpha)) / 2, 0 on a smooth floor.
+double lift_per_gamma(const FinProfile& f) {
+  return f.is_smooth() ? 0.0 : 0.5 * (f.tan_beta() + 1.0 / f.tan_alpha());
 }
+}  // namespace
+
+double fin_lift(const Scenario& s) { return vibration_strength(s) * lift_per_gamma(s.trough.fins); }
 
 FilmFlow film_flow(const Scenario& s, double bed_depth_m, const std::vector<double>& chain_m_s,
                    const FilmFlowLaw& law) {
@@ -48,8 +51,8 @@ FilmFlow film_flow(const Scenario& s, double bed_depth_m, const std::vector<doub
   if (!(d > 0.0))
     throw InputError("bed.particle_diameter_mm must be > 0 for the layered model's fluidised film "
                      "(film_fluidity > 0): the film's viscosity scales with the grain size");
-  const double lift_ratio = flow.lift / vibration_strength(s);
-  flow.viscosity_m2_s = d * s.drive.amplitude_m() * s.drive.omega() * lift_ratio / law.fluidity;
+  const double agitation = s.drive.amplitude_m() * s.drive.omega() * lift_per_gamma(s.trough.fins);
+  flow.viscosity_m2_s = d * agitation / law.fluidity;
   const double thickness = bed_depth_m / n;
   const double film = flow.fluid_fraction * bed_depth_m;
   const double base = bed_depth_m - film;  // height of the film's base above the floor
