@@ -231,4 +231,12 @@ double repose_angle_deg(const DemSystem& sys) {
   return units::rad_to_deg(std::atan(-slope));
 }
 
+double vibration_ceiling(const DemSystem& sys) {
+  const Scenario& s = sys.scenario();
+  const double launch = 3.0 * s.drive.amplitude_m() * s.drive.omega() * (1.0 + s.drive.normal().amplitude_ratio);
+  const auto& z = sys.particles().z;
+  const double top = z.empty() ? 0.0 : *std::max_element(z.begin(), z.end());
+  return top + launch * launch / (2.0 * s.gravity());
+}
+
 }  // namespace vibcon::dem

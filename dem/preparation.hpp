@@ -39,4 +39,10 @@ double kinetic_energy_ratio(const DemSystem& sys);
 // bins one diameter wide around the heap's axis), fitted between 25% and 75% of its radius.
 double repose_angle_deg(const DemSystem& sys);
 
+// The escape ceiling for vibrating this bed with its scenario's drive: a grain the fins throw
+// may fly far above the heap it settled in (A = 1 mm at 37 Hz throws some 6 mm up), so the
+// highest particle plus the height a launch at three times the trough's peak speed reaches,
+// (3 A omega (1 + r))^2 / (2 g); only a grain that really leaves the trough fails the run.
+double vibration_ceiling(const DemSystem& sys);
+
 }  // namespace vibcon::dem

@@ -201,6 +201,7 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
   if (!o.resume) {
     sys.set_drive_active(true);
     sys.restart_clock();
+    sys.set_ceiling(std::max(sys.ceiling(), vibration_ceiling(sys)));
     probes = Probes(static_cast<std::size_t>(s.bed.particle_count) > sys.particles().size()
                         ? static_cast<std::size_t>(s.bed.particle_count)
                         : sys.particles().size(),

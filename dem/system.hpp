@@ -54,6 +54,7 @@ class DemSystem {
   }
   // Highest z a particle may reach before it counts as escaped.
   void set_ceiling(double z_m) { ceiling_m_ = z_m; }
+  double ceiling() const { return ceiling_m_; }
 
   // The trough's motion: the drive times the soft-start ramp r(t) (1 without one), so the
   // velocity is r v + r' x.

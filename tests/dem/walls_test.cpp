@@ -3,8 +3,10 @@
 // open end discharges and counts, the periodic cell wraps, and a blow-up names its particle.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
+#include "dem/preparation.hpp"
 #include "dem/rng.hpp"
 #include "dem/time_step.hpp"
 #include "dem_test_support.hpp"
@@ -169,4 +171,30 @@ TEST_CASE("a soft start ramps the trough's motion from rest to the drive, veloci
   for (double t : {4.0 * T, 5.3 * T})
     CHECK(ramped.trough_x(t) == Approx(abrupt.trough_x(t)).epsilon(1e-12));
   CHECK(ramped.trough_vx(4.6 * T) == Approx(abrupt.trough_vx(4.6 * T)).epsilon(1e-12));
+}
+
+TEST_CASE("a grain thrown high above the heap by a strong drive is not taken for an escape") {
+  // A = 1 mm at 37 Hz (the layered model's optimum on Earth): a grain leaving the floor at
+  // 2.5 A omega flies 15 mm up, three times the old fixed 5 mm above the heap.
+  Scenario s = test_scenario(9.8);
+  s.drive = Drive(1e-3, 36.8);
+  const double r = 0.05e-3, v0 = 2.5 * s.drive.amplitude_m() * s.drive.omega();
+  auto flight = [&](double ceiling_above_start_m) {
+    auto sys = make_system(s, 0.25 * rayleigh_time_step(s));
+    add_particle(*sys, {0, 0, 2 * r}, {0, 0, v0});
+    sys->initialise();
+    const double start = sys->particles().z[0];
+    if (ceiling_above_start_m > 0.0) sys->set_ceiling(start + ceiling_above_start_m);
+    else sys->set_ceiling(vibration_ceiling(*sys));
+    double highest = start;
+    while (sys->time() < v0 / 9.8) {  // up to the top of the flight
+      sys->step();
+      highest = std::max(highest, sys->particles().z[0]);
+    }
+    return highest - start;
+  };
+  CHECK(vibration_ceiling(*make_system(s, 1e-7)) ==
+        Approx(std::pow(3.0 * 1e-3 * s.drive.omega(), 2) / (2.0 * 9.8)));  // no particle: top 0
+  CHECK(flight(0.0) == Approx(v0 * v0 / (2.0 * 9.8)).epsilon(0.01));
+  CHECK_THROWS_AS(flight(5e-3), BlowUp);  // the fixed 5 mm headroom called it a blow-up
 }
