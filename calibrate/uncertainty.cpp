@@ -53,9 +53,9 @@ FitReport analyse_fit(const FitProblem& p, const FitResult& r, const FitSettings
   std::vector<Eigen::Index> kept;
   for (size_t a = 0; a < n; ++a)
     if (J.col(a).norm() > 0.0) kept.push_back(static_cast<Eigen::Index>(a));
-  Eigen::MatrixXd inv;  // (J^T J)^-1 over the kept parameters
+  Eigen::MatrixXd Jk, inv;  // J's kept columns and (J^T J)^-1 over them
   while (!kept.empty()) {
-    Eigen::MatrixXd Jk(J.rows(), static_cast<Eigen::Index>(kept.size()));
+    Jk.resize(J.rows(), static_cast<Eigen::Index>(kept.size()));
     for (size_t c = 0; c < kept.size(); ++c) Jk.col(c) = J.col(kept[c]);
     const Eigen::VectorXd scale = Jk.colwise().norm().transpose();
     const Eigen::MatrixXd Jn = Jk * scale.cwiseInverse().asDiagonal();
@@ -87,11 +87,8 @@ FitReport analyse_fit(const FitProblem& p, const FitResult& r, const FitSettings
 
   // Hat-matrix diagonal for the PRESS leave-one-out errors.
   Eigen::VectorXd hat = Eigen::VectorXd::Constant(J.rows(), nan);
-  if (!kept.empty()) {
-    Eigen::MatrixXd Jk(J.rows(), static_cast<Eigen::Index>(kept.size()));
-    for (size_t c = 0; c < kept.size(); ++c) Jk.col(c) = J.col(kept[c]);
+  if (!kept.empty())
     for (Eigen::Index i = 0; i < J.rows(); ++i) hat(i) = Jk.row(i) * inv * Jk.row(i).transpose();
-  }
 
   double ss_res = 0.0, ss_tot = 0.0, wsum = 0.0, wmean = 0.0, sq = 0.0, loo_sq = 0.0;
   int loo_count = 0;

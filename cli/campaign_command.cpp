@@ -32,7 +32,6 @@ struct CampaignOptionsCli {
 
 void check_engine_options(const CampaignOptionsCli& o) {
   calibrate::check_engine_name(o.engine);
-  if (o.ranks && (*o.ranks < 1 || *o.ranks > 4096)) throw_bad_field("--np", *o.ranks, "must be in [1, 4096]");
   const bool liggghts = o.engine == calibrate::liggghts_engine_name;
   if (o.ranks && !liggghts) throw InputError("--np: MPI ranks belong to --engine liggghts (the embedded engine takes --threads)");
   if (o.threads != 0 && liggghts) throw InputError("--threads: OpenMP threads belong to the embedded engine (LIGGGHTS takes --np)");

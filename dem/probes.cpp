@@ -2,8 +2,8 @@
 #include "dem/probes.hpp"
 
 #include <algorithm>
-#include <iomanip>
 #include <cmath>
+#include <iomanip>
 #include <numeric>
 
 #include "core/text_file.hpp"

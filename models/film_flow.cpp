@@ -26,9 +26,7 @@ double dense_velocity(double z, double thickness, const std::vector<double>& v) 
   const double w = c - k;
   return (1.0 - w) * v[k] + w * v[k + 1];
 }
-}  // namespace
 
-namespace {
 // The fins' lift per unit Gamma: (tan(beta) + 1 / tan(alpha)) / 2, 0 on a smooth floor.
 double lift_per_gamma(const FinProfile& f) {
   return f.is_smooth() ? 0.0 : 0.5 * (f.tan_beta() + 1.0 / f.tan_alpha());

@@ -4,13 +4,14 @@
 // Gamma / tan(alpha) pushed by the steep face, Gamma tan(beta) sliding up the gentle one,
 // averaged (Lambda = Gamma (tan(beta) + 1 / tan(alpha)) / 2; a smooth floor throws nothing).
 // The film's depth grows with Lambda (a fraction of the bed, from 0 at the onset to the whole
-// bed at onset + span). Below it the dense bed keeps the layered chains' velocities; the film's base
-// moves with the dense bed there (the chains' layer velocities interpolated between the layer
-// centres, 0 on the fins), so a bed fluidised to the floor is no longer ratcheted at all. In
-// the film (height zeta above its base, depth h_f) the steady flow under the slope's gravity
+// bed at onset + span). Below it the dense bed keeps the layered chains' velocities; the film's
+// base moves with the dense bed there (the chains' layer velocities interpolated between the
+// layer centres, 0 on the fins), so a bed fluidised to the floor is no longer ratcheted at all.
+// In the film (height zeta above its base, depth h_f) the steady flow under the slope's gravity
 // a = -g sin(theta) is the Nusselt profile u = (a / nu)(h_f zeta - zeta^2 / 2), with the
 // kinetic-theory viscosity nu = d v_agit / fluidity and the normal agitation speed the fins
-// impose, v_agit = A omega Lambda / Gamma. The film is slow against the drive, so the chains' ODE is left as it is.
+// impose, v_agit = A omega Lambda / Gamma. The film is slow against the drive, so the chains'
+// ODE is left as it is.
 #pragma once
 #include <vector>
 
@@ -37,8 +38,8 @@ struct FilmFlow {
 double fin_lift(const Scenario& s);
 
 // The bed's velocities with the film, from the chains' layer velocities (bottom first) for this
-// scenario and bed depth. Without a film (fluidity 0, Gamma below the onset) they are the
-// chains' own. Requires a particle diameter > 0 when there is a film.
+// scenario and bed depth. Without a film (fluidity 0, a smooth floor, a lift below the onset)
+// they are the chains' own. Requires a particle diameter > 0 when there is a film.
 FilmFlow film_flow(const Scenario& s, double bed_depth_m, const std::vector<double>& chain_m_s,
                    const FilmFlowLaw& law);
 

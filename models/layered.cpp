@@ -64,11 +64,11 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
        "bottom layer: 0 the ratchet of a bed over sand-filled valleys, 1 the single body on the "
        "bare fin path (whole number)",
        0.0, 1.0, 0.0, true},
-      // The fluidised film (models/film_flow): off by default (fluidity 0), so the chains alone
-      // are the layered model; a calibration against DEM turns it on.
+      // The floor drag and the fluidised film (models/film_flow) are off by default, so the
+      // chains alone are the layered model; a calibration against DEM turns them on.
       {"floor_drag_hz", "1/s", "rate-dependent drag of the sliding bottom layer per unit mass (0: Coulomb only)",
        0.0, 1e5, 0.0},
-      {"film_fluidity", "1", "fluidised film: viscosity nu = d A omega / fluidity (0: no film)",
+      {"film_fluidity", "1", "fluidised film: viscosity nu = d v_agit / fluidity (0: no film)",
        0.0, 1000.0, 0.0},
       {"film_onset_lift", "1",
        "fin lift Gamma (tan beta + 1 / tan alpha) / 2 at which the fluidised film starts", 0.0,
@@ -96,6 +96,8 @@ struct Setup {
   int n;
   double m, K, C, mu_b;
   double floor_drag = 0.0;  // rate-dependent resistance of the sliding bottom layer [1/s]
+  double depth = 0.0;       // bed depth [m], for the film
+  FilmFlowLaw film;         // the fluidised film over the chains (off at fluidity 0)
   RatchetLaw floor;
   bool fin_body = false;  // bottom layer: the fin body on the fin path instead of the ratchet
   BodyContact body{0.0, 0.0};
@@ -463,6 +465,17 @@ Prediction LayeredSimulation::run() {
     pred.period_spread_m_s = window > 1 ? std::sqrt(var / (window - 1)) : 0.0;
     pred.standard_error_m_s = pred.period_spread_m_s / std::sqrt(static_cast<double>(window));
   }
+  // The fluidised film's steady flow on the chains' period means (models/film_flow): it adds a
+  // constant per layer, so the period spread above is the chains' alone.
+  const FilmFlow film = film_flow(s_, k_.depth, vc, k_.film);
+  std::vector<double> film_shift(n_);
+  for (int k = 0; k < n_; ++k) film_shift[k] = film.layer_mean_m_s[k] - vc[k];
+  vc = film.layer_mean_m_s;
+  pred.conveying_velocity_m_s = film.bed_mean_m_s;
+  pred.extra["film_lift"] = film.lift;
+  pred.extra["film_fraction"] = film.fluid_fraction;
+  pred.extra["film_viscosity_m2_s"] = film.viscosity_m2_s;
+  pred.extra["film_base_velocity_mm_s"] = film.base_velocity_m_s * 1e3;
   pred.tips_crossed_per_period = fins.is_smooth() ? 0.0 : vc[0] * T / fins.pitch_m();
   pred.vibration_strength = vibration_strength(s_);
   pred.state = classify_flow(pred.conveying_velocity_m_s);
@@ -489,38 +502,14 @@ Prediction LayeredSimulation::run() {
       pred.trajectory.columns.push_back("layer" + std::to_string(k + 1) + "_vp_mm_s");
     for (int k = 0; k < n_; ++k)
       pred.trajectory.columns.push_back("layer" + std::to_string(k + 1) + "_v_lab_mm_s");
+    for (auto& row : rows)
+      for (int k = 0; k < n_; ++k) {
+        row[3 + k] += film_shift[k] * 1e3;
+        row[3 + n_ + k] += film_shift[k] * 1e3;
+      }
     pred.trajectory.rows = std::move(rows);
   }
   return pred;
-}
-
-// The bed's velocities with the fluidised film (models/film_flow) from the chains' layer
-// velocities; the trajectory's layer columns move by each layer's steady film correction.
-void add_film_flow(const Scenario& s, double depth, const FilmFlowLaw& law, Prediction& pred) {
-  const int n = static_cast<int>(pred.extra.at("layers"));
-  auto key = [](int k) { return "layer" + std::to_string(k + 1) + "_vc_mm_s"; };
-  std::vector<double> chains(n);
-  for (int k = 0; k < n; ++k) chains[k] = pred.extra.at(key(k)) * 1e-3;
-  const FilmFlow film = film_flow(s, depth, chains, law);
-  pred.extra["film_lift"] = film.lift;
-  pred.extra["film_fraction"] = film.fluid_fraction;
-  pred.extra["film_viscosity_m2_s"] = film.viscosity_m2_s;
-  pred.extra["film_base_velocity_mm_s"] = film.base_velocity_m_s * 1e3;
-  if (film.fluid_fraction == 0.0) return;
-  for (int k = 0; k < n; ++k) {
-    const double shift_mm_s = (film.layer_mean_m_s[k] - chains[k]) * 1e3;
-    pred.extra[key(k)] += shift_mm_s;
-    for (auto& row : pred.trajectory.rows) {
-      row[3 + k] += shift_mm_s;
-      row[3 + n + k] += shift_mm_s;
-    }
-  }
-  if (!s.trough.fins.is_smooth())
-    pred.tips_crossed_per_period +=
-        (film.layer_mean_m_s[0] - chains[0]) * s.drive.period_s() / s.trough.fins.pitch_m();
-  pred.conveying_velocity_m_s = film.bed_mean_m_s;
-  pred.state = classify_flow(pred.conveying_velocity_m_s);
-  pred.conveying_rate_per_s = conveying_rate_per_s(pred.conveying_velocity_m_s, s);
 }
 
 }  // namespace
@@ -551,12 +540,11 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   // Restitution 0, the single body's default: a granular lump hitting a face keeps no normal
   // velocity.
   setup.body = {p.at("wall_friction_factor") * s.material.friction_pw, 0.0};
-  const FilmFlowLaw film_law{p.at("film_fluidity"), p.at("film_onset_lift"),
-                             p.at("film_span_lift")};
+  setup.depth = depth;
+  setup.film = {p.at("film_fluidity"), p.at("film_onset_lift"), p.at("film_span_lift")};
   LayeredSimulation sim(s, setup, options);
   Prediction pred = sim.run();
   pred.model = name();
-  add_film_flow(s, depth, film_law, pred);
   pred.extra["chain_frequency_hz"] = std::sqrt(setup.K / setup.m) / (2.0 * units::pi);
   if (!setup.fin_body) {
     pred.extra["floor_forward_friction"] = setup.floor.forward;
