@@ -207,7 +207,7 @@ TEST_CASE("the embedded engine's cache keys are those of the shipped reference c
   // Adding engines must not orphan data/dem-cache/: every point of the shipped campaigns
   // still finds its finished run there.
   for (const auto& [file, count] : {std::pair{"data/campaigns/reference.toml", size_t{26}},
-                                    std::pair{"data/campaigns/verification.toml", size_t{20}}}) {
+                                    std::pair{"data/campaigns/verification.toml", size_t{40}}}) {
     const CampaignDesign d = read_campaign(file);
     REQUIRE(d.points.size() == count);
     for (const CampaignPoint& p : d.points) {
