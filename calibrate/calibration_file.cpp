@@ -1,6 +1,7 @@
 // Writing and reading calibration files.
 #include "calibrate/calibration_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -23,6 +24,31 @@ nlohmann::json states_json(const std::vector<FlowState>& s) {
 }
 
 }  // namespace
+
+nlohmann::json calibrated_range_to_json(const CalibratedRange& r) {
+  nlohmann::json q = nlohmann::json::object();
+  for (const QuantityRange& x : r.ranges) q[x.name] = {{"lower", x.lower}, {"upper", x.upper}};
+  return {{"quantities", q}, {"smooth_floor", r.smooth_floor}, {"fins", r.fins}};
+}
+
+CalibratedRange calibrated_range_from_json(const nlohmann::json& j, const std::string& where) {
+  const std::string w = where + " calibrated_range";
+  if (!j.is_object() || !j.contains("quantities") || !j.at("quantities").is_object())
+    throw InputError(w + ": must be an object with \"quantities\"");
+  CalibratedRange r;
+  r.smooth_floor = j.value("smooth_floor", false);
+  r.fins = j.value("fins", false);
+  const auto& names = calibrated_quantity_names();
+  for (const auto& [name, b] : j.at("quantities").items()) {
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      throw InputError(w + "." + name + ": not a calibrated quantity");
+    if (!b.is_object() || !b.contains("lower") || !b.contains("upper") || !b["lower"].is_number() ||
+        !b["upper"].is_number() || b["lower"].get<double>() > b["upper"].get<double>())
+      throw InputError(w + "." + name + ": needs numbers lower <= upper");
+    r.ranges.push_back({name, b["lower"].get<double>(), b["upper"].get<double>()});
+  }
+  return r;
+}
 
 nlohmann::json calibration_to_json(const FitProblem& problem, const FitResult& result,
                                    const FitReport& report, const CalibrationContext& c) {
@@ -59,6 +85,8 @@ nlohmann::json calibration_to_json(const FitProblem& problem, const FitResult& r
   for (const auto& s : result.starts)
     starts.push_back({{"global_cost", s.global_cost}, {"final_cost", s.final_cost}, {"evaluations", s.evaluations}});
   const ObjectiveSettings& o = problem.objective;
+  std::vector<Scenario> fitted;
+  for (const DataPoint& p : problem.points) fitted.push_back(p.scenario);
   nlohmann::json prov = provenance(c.dataset->base, c.settings.seed);
   prov["dataset"] = c.dataset->path;
   prov["dataset_name"] = c.dataset->name;
@@ -85,6 +113,7 @@ nlohmann::json calibration_to_json(const FitProblem& problem, const FitResult& r
         {"states_agreeing", report.states_agreeing}}},
       {"residuals", rows},
       {"left_out", c.left_out},
+      {"calibrated_range", calibrated_range_to_json(calibrated_range_of(fitted))},
       {"objective",
        {{"velocity_floor_mm_s", units::m_to_mm(o.velocity_floor_m_s)},
         {"state_penalty", o.state_penalty},
@@ -128,11 +157,15 @@ Calibration read_calibration(const std::string& path, const Model& model) {
     if (!value.is_number()) throw InputError("--calibration " + path + " parameters." + name + ": must be a number");
     given[name] = value.get<double>();
   }
+  Calibration c{m, path, path, {}, std::nullopt};
   try {
-    return {m, path, path, resolve_parameters(model, given)};
+    c.parameters = resolve_parameters(model, given);
   } catch (const InputError& e) {
     throw InputError("--calibration " + path + ": " + e.what());
   }
+  if (j.contains("calibrated_range"))
+    c.range = calibrated_range_from_json(j.at("calibrated_range"), "--calibration " + path);
+  return c;
 }
 
 std::string shipped_calibration_path(const std::string& model_name) {

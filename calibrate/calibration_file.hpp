@@ -1,6 +1,7 @@
 // Calibration files (JSON, "format": "vibcon-calibration", "version": 1): the fitted values of
 // a model's parameters with their uncertainty, correlations, residual table and fit settings,
-// and provenance (dataset and its hash, tool version and commit, date, seed, command). The
+// the calibrated range (the box of operating points the fit's data spans), and provenance
+// (dataset and its hash, tool version and commit, date, seed, command). The
 // shipped one of each model lives at data/calibrations/<model>.json; predict, sweep and
 // optimize start from it.
 #pragma once
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibrate/uncertainty.hpp"
+#include "core/calibrated_range.hpp"
 
 namespace vibcon::calibrate {
 
@@ -29,7 +31,13 @@ struct Calibration {
   std::string path;
   std::string label;  // for reports and provenance: the path, or "shipped calibrations/<model>.json"
   ParameterValues parameters;
+  // The operating points the fit saw (absent from files written before it was recorded).
+  std::optional<CalibratedRange> range;
 };
+
+nlohmann::json calibrated_range_to_json(const CalibratedRange& r);
+// InputError naming `where` for a malformed range.
+CalibratedRange calibrated_range_from_json(const nlohmann::json& j, const std::string& where);
 
 // Reads a calibration; InputError when it is malformed, of another model, or holds a parameter
 // the model does not declare or a value outside its bounds.

@@ -1,4 +1,5 @@
 vibcon_add_test_suite(calibrate_tests
+  calibration_file_test.cpp
   campaign_test.cpp
   dataset_test.cpp
   fit_test.cpp

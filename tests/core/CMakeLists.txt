@@ -1,4 +1,5 @@
 vibcon_add_test_suite(core_tests
+  calibrated_range_test.cpp
   fin_profile_test.cpp
   metrics_test.cpp
   scenario_io_test.cpp

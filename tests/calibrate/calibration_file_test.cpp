@@ -1,0 +1,71 @@
+// The calibration file records the range of operating points behind the fit and reads it back;
+// a malformed range is refused naming the file and the quantity.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "calibrate/calibration_file.hpp"
+#include "calibrate/fit.hpp"
+#include "calibrate_test_support.hpp"
+#include "core/input_error.hpp"
+#include "core/metrics.hpp"
+
+using namespace vibcon;
+using namespace vibcon::calibrate;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path write_json(const std::string& name, const nlohmann::json& j) {
+  std::string file = "vibcon-calibration-file-";
+  file += name;
+  file += ".json";
+  const fs::path p = fs::temp_directory_path() / file;
+  std::ofstream(p) << j.dump(1);
+  return p;
+}
+}  // namespace
+
+TEST_CASE("the calibration file records the fit's range of operating points and reads it back",
+          "[calibrate][calibration-file]") {
+  const Model& m = find_model("layered");
+  FitProblem p;
+  p.model = &m;
+  p.space = make_parameter_space(m, {"bulk_friction"}, {}, {});
+  p.points = test::synthetic_points(m, resolve_parameters(m, {}), {{0.3, 40}, {0.5, 60}}, 1e-4, 3);
+  FitSettings s;
+  s.starts = 1;
+  s.global_evaluations = 10;
+  s.local_evaluations = 10;
+  const FitResult r = fit(p, s);
+  const FitReport rep = analyse_fit(p, r, s);
+  Dataset d;
+  d.base = paper_scenario();
+  const nlohmann::json j = calibration_to_json(p, r, rep, {&d, {}, s});
+  const auto& q = j.at("calibrated_range").at("quantities");
+  CHECK(q.at("amplitude_mm").at("lower").get<double>() == Approx(0.3));
+  CHECK(q.at("amplitude_mm").at("upper").get<double>() == Approx(0.5));
+  CHECK(q.at("frequency_hz").at("upper").get<double>() == Approx(60.0));
+  CHECK(q.at("vibration_strength").at("upper").get<double>() ==
+        Approx(vibration_strength(p.points[1].scenario)));
+
+  const Calibration c = read_calibration(write_json("range", j).string(), m);
+  REQUIRE(c.range);
+  Scenario inside = p.points[0].scenario, outside = p.points[1].scenario;
+  CHECK(outside_calibrated_range(*c.range, inside).empty());
+  outside.drive = Drive(0.8e-3, 60.0);
+  CHECK_FALSE(outside_calibrated_range(*c.range, outside).empty());
+
+  // Files written before the range was recorded still read, without one.
+  nlohmann::json old = j;
+  old.erase("calibrated_range");
+  CHECK_FALSE(read_calibration(write_json("old", old).string(), m).range);
+
+  nlohmann::json bad = j;
+  bad["calibrated_range"]["quantities"]["amplitude_mm"] = {{"lower", 0.6}, {"upper", 0.2}};
+  CHECK_THROWS_WITH(read_calibration(write_json("crossed", bad).string(), m),
+                    Catch::Matchers::Contains("calibrated_range.amplitude_mm"));
+  bad = j;
+  bad["calibrated_range"]["quantities"]["fin_pitch_mm"] = {{"lower", 1.0}, {"upper", 2.0}};
+  CHECK_THROWS_AS(read_calibration(write_json("unknown", bad).string(), m), InputError);
+}
