@@ -33,6 +33,27 @@ std::string chosen_calibration(const ModelOptions& o, const Model& model) {
   return c ? c->label : "model defaults";
 }
 
+std::optional<CalibratedRange> chosen_calibrated_range(const ModelOptions& o, const Model& model) {
+  const auto c = calibration_of(o, model);
+  return c ? c->range : std::nullopt;
+}
+
+nlohmann::json calibrated_range_report(const std::optional<CalibratedRange>& range, const Scenario& s) {
+  if (!range) return nullptr;
+  const std::vector<std::string> outside = outside_calibrated_range(*range, s);
+  return {{"inside", outside.empty()}, {"outside", outside}};
+}
+
+std::string calibrated_range_line(const std::optional<CalibratedRange>& range, const Scenario& s,
+                                  const std::string& label) {
+  if (!range) return "";
+  const std::vector<std::string> outside = outside_calibrated_range(*range, s);
+  if (outside.empty()) return "inside the range of the DEM points behind " + label;
+  std::string line = "OUTSIDE the range of the DEM points behind " + label + " (an extrapolation): ";
+  for (size_t i = 0; i < outside.size(); ++i) line += (i ? "; " : "") + outside[i];
+  return line;
+}
+
 const Model& chosen_model(const ModelOptions& o) { return find_model(o.model); }
 
 ParameterValues chosen_parameters(const ModelOptions& o, const Model& model) {

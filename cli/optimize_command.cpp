@@ -41,6 +41,7 @@ struct OptimizeOptionsCli {
       min_face_run_mm, resonance_hz, resonance_margin_hz;
   std::optional<std::string> band_hz;
   bool any_state = false;
+  bool within_calibration = false;
   std::optional<std::string> robust_gravities;
   std::optional<double> fin_tolerance_mm;
   std::optional<int> starts, evaluations;
@@ -233,6 +234,14 @@ void run(const OptimizeOptionsCli& o) {
   ss.starts = std::max(2, ss.threads);
   if (!o.design_path.empty()) read_design_file(o.design_path, p, ss);
   apply_flags(o, p, ss);
+  const std::string calibration = chosen_calibration(o.model, *p.model);
+  const std::optional<CalibratedRange> range = chosen_calibrated_range(o.model, *p.model);
+  if (o.within_calibration) {
+    if (!range)
+      throw InputError("--within-calibration: the " + p.model->name() + " model's parameters come from " +
+                       calibration + ", which records no calibrated range");
+    keep_within_calibrated_range(p, *range);
+  }
   if (ss.starts < 1 || ss.starts > 64) throw_bad_field("starts", ss.starts, "must be in [1, 64]");
   if (ss.global_evaluations < 10 || ss.global_evaluations > 1000000)
     throw_bad_field("evaluations", ss.global_evaluations, "must be in [10, 1e6]");
@@ -295,6 +304,8 @@ void run(const OptimizeOptionsCli& o) {
                         {"noise_check", r.noise_check},
                         {"evaluations", r.search.history.size()},
                         {"wall_time_s", wall_s},
+                        {"calibration", calibration},
+                        {"optimum_calibrated_range", calibrated_range_report(range, r.optimum.scenario)},
                         {"dem_optimum", dem_optimum},
                         {"dem_baseline", dem_baseline},
                         {"scenario", scenario_to_json(r.optimum.scenario)},
@@ -322,6 +333,9 @@ void run(const OptimizeOptionsCli& o) {
   std::printf("\n  noise       |objective change| with model tolerances halved: %.3g\n", r.noise_check);
   std::printf("  search      %zu evaluations in %.2f s on %d threads\n", r.search.history.size(),
               wall_s, ss.threads);
+  std::printf("  params      %s\n", calibration.c_str());
+  const std::string range_line = calibrated_range_line(range, r.optimum.scenario, calibration);
+  if (!range_line.empty()) std::printf("  range       optimum %s\n", range_line.c_str());
   if (o.verify_dem) {
     auto line = [&](const char* what, const DesignPoint& d, const nlohmann::json& j) {
       std::printf("  DEM %-8s v_c = %+.3f +- %.3f mm/s over %d periods (state %d); model v_c = %+.3f mm/s\n",
@@ -362,6 +376,9 @@ void register_optimize_command(CLI::App& app) {
   cmd->add_option("--resonance-hz", o->resonance_hz, "Trough's first bending mode [Hz] (default 63)")->group(g);
   cmd->add_option("--resonance-margin-hz", o->resonance_margin_hz, "Keep |f - resonance| >= this [Hz] (default 5; 0 off; ignored by the oblique model)")->group(g);
   cmd->add_flag("--any-state", o->any_state, "Do not require State 3 at the optimum")->group(g);
+  cmd->add_flag("--within-calibration", o->within_calibration,
+                "Keep A, f, Gamma, theta and the fins inside the range of the DEM points the "
+                "model's calibration was fitted to")->group(g);
   cmd->add_option("--robust-gravities", o->robust_gravities, "Maximise the worst rate over these gravities: names or m/s2, e.g. moon,earth")->group(g);
   cmd->add_option("--fin-tolerance-mm", o->fin_tolerance_mm, "Maximise the worst rate over h_F -/+ this [mm]")->group(g);
   cmd->add_option("--starts", o->starts, "Seeded independent starts (default: one per thread, at least 2)");

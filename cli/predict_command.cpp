@@ -27,7 +27,8 @@ struct PredictOptionsCli {
   int max_periods = 400;
 };
 
-void print_table(const Scenario& s, const Prediction& p, double wall_ms) {
+void print_table(const Scenario& s, const Prediction& p, double wall_ms, const std::string& calibration,
+                 const std::string& range_line) {
   const FinProfile& f = s.trough.fins;
   std::printf("vibcon predict: %s model, scenario %s\n", p.model.c_str(), s.name.c_str());
   std::printf("  drive     A = %.4g mm, f = %.4g Hz, Gamma = %.3f\n",
@@ -60,6 +61,8 @@ void print_table(const Scenario& s, const Prediction& p, double wall_ms) {
   else
     std::printf("  steady    NOT converged in %d periods (raise --max-periods)\n",
                 p.periods_simulated);
+  std::printf("  params    %s\n", calibration.c_str());
+  if (!range_line.empty()) std::printf("  range     %s\n", range_line.c_str());
   std::printf("  time      %.2f ms\n", wall_ms);
 }
 
@@ -77,16 +80,19 @@ void run(const PredictOptionsCli& o) {
   const double wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!o.trajectory_csv.empty()) write_series_csv(o.trajectory_csv, p.trajectory, s);
+  const std::string calibration = chosen_calibration(o.model, model);
+  const std::optional<CalibratedRange> range = chosen_calibrated_range(o.model, model);
   if (o.json) {
     nlohmann::json j = prediction_to_json(p);
     j["wall_time_ms"] = wall_ms;
     j["parameters"] = params;
-    j["calibration"] = chosen_calibration(o.model, model);
+    j["calibration"] = calibration;
+    j["calibrated_range"] = calibrated_range_report(range, s);
     j["scenario"] = scenario_to_json(s);
     j["provenance"] = provenance(s, 0);
     std::cout << j.dump(2) << "\n";
   } else {
-    print_table(s, p, wall_ms);
+    print_table(s, p, wall_ms, calibration, calibrated_range_line(range, s, calibration));
   }
 }
 

@@ -71,17 +71,19 @@ std::vector<SweepAxis> build_axes(const SweepOptionsCli& o) {
 
 void write_csv(const std::string& path, const std::vector<SweepAxis>& axes,
                const std::vector<SweepPoint>& points, const std::vector<Prediction>& preds,
-               const Scenario& base, const std::string& model, const std::string& preset) {
+               const Scenario& base, const std::string& model, const std::string& preset,
+               const std::string& calibration, const std::optional<CalibratedRange>& range) {
   AtomicFile f(path);
   auto& out = f.stream();
   auto prov = provenance(base, 0);
   prov["model"] = model;
+  prov["calibration"] = calibration;
   if (!preset.empty()) prov["preset"] = preset;
   for (const auto& [k, v] : prov.items())
     out << "# " << k << ": " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
   for (const auto& a : axes) out << a.variable << ",";
   out << "gamma,v_c_mm_s,standard_error_mm_s,period_spread_mm_s,flow_state,r_c_per_s,"
-         "tips_per_period,steady,periods\n";
+         "tips_per_period,steady,periods" << (range ? ",in_calibrated_range" : "") << "\n";
   out << std::setprecision(8);
   for (size_t i = 0; i < points.size(); ++i) {
     for (double v : points[i].values) out << v << ",";
@@ -89,8 +91,9 @@ void write_csv(const std::string& path, const std::vector<SweepAxis>& axes,
     out << p.vibration_strength << "," << units::m_to_mm(p.conveying_velocity_m_s) << ","
         << units::m_to_mm(p.standard_error_m_s) << "," << units::m_to_mm(p.period_spread_m_s)
         << "," << state_number(p.state) << "," << p.conveying_rate_per_s << ","
-        << p.tips_crossed_per_period << "," << (p.steady ? 1 : 0) << "," << p.periods_simulated
-        << "\n";
+        << p.tips_crossed_per_period << "," << (p.steady ? 1 : 0) << "," << p.periods_simulated;
+    if (range) out << "," << (outside_calibrated_range(*range, points[i].scenario).empty() ? 1 : 0);
+    out << "\n";
   }
   f.commit();
 }
@@ -176,7 +179,9 @@ void run(const SweepOptionsCli& o) {
   progress.finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  write_csv(o.output, axes, points, preds, base, model.name(), o.preset);
+  const std::string calibration = chosen_calibration(o.model, model);
+  const std::optional<CalibratedRange> range = chosen_calibrated_range(o.model, model);
+  write_csv(o.output, axes, points, preds, base, model.name(), o.preset, calibration, range);
   std::string plot_note;
   if (plot) {
     std::string prefix = o.plot_prefix;
@@ -201,6 +206,12 @@ void run(const SweepOptionsCli& o) {
   std::printf("  fastest   v_c = %+.3f mm/s at", units::m_to_mm(preds[best].conveying_velocity_m_s));
   for (size_t a = 0; a < axes.size(); ++a)
     std::printf(" %s = %g", axes[a].variable.c_str(), points[best].values[a]);
+  if (range) {
+    size_t inside = 0;
+    for (const auto& pt : points) inside += outside_calibrated_range(*range, pt.scenario).empty();
+    std::printf("\n  range     %zu of %zu points inside the range of the DEM points behind %s",
+                inside, points.size(), calibration.c_str());
+  }
   std::printf("\n  wrote     %s%s%s\n", o.output.c_str(), plot_note.empty() ? "" : ", ",
               plot_note.c_str());
 }

@@ -201,7 +201,63 @@ std::vector<std::pair<std::string, double>> design_constraint_values(
     out.push_back({"min_fin_height", 1.0 - h_mm / (c.min_fin_height_particles * d_mm)});
   if (c.resonance_margin_hz > 0.0 && !uses_oblique_model(p))
     out.push_back({"resonance_margin", 1.0 - std::abs(f - c.resonance_hz) / c.resonance_margin_hz});
+  if (p.within) {
+    for (const QuantityRange& q : p.within->ranges) {
+      if (q.name != "vibration_strength") continue;
+      // Gamma at every gravity the design is valued at: the lowest gives the highest Gamma,
+      // the highest the lowest.
+      double g_max = p.base.environment.gravity_m_s2;
+      for (double g : p.robust_gravities_m_s2) g_max = std::max(g_max, g);
+      const double gamma_low = a_m * w * w / g_max;
+      out.push_back({"calibrated_gamma_min", 1.0 - gamma_low / q.lower});
+      out.push_back({"calibrated_gamma_max", gamma / q.upper - 1.0});
+    }
+  }
   return out;
+}
+
+void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range) {
+  auto where = [](const QuantityRange& q) {
+    return "the calibrated range " + number(q.lower) + ".." + number(q.upper);
+  };
+  for (const QuantityRange& q : range.ranges) {
+    if (q.name == "vibration_strength") continue;
+    if (q.name == "bed_depth_mm" || q.name == "gravity_m_s2") {
+      std::vector<double> values{calibrated_quantity(p.base, q.name)};
+      if (q.name == "gravity_m_s2")
+        values.insert(values.end(), p.robust_gravities_m_s2.begin(), p.robust_gravities_m_s2.end());
+      for (double v : values)
+        if (v < q.lower * (1.0 - 1e-9) || v > q.upper * (1.0 + 1e-9))
+          throw InputError("--within-calibration: " + q.name + " = " + number(v) + " is outside " +
+                           where(q) + ", and the optimiser does not move it");
+      continue;
+    }
+    if (is_fin_quantity(q.name) && !range.fins) continue;
+    bool listed = false;
+    for (DesignVariable& v : p.variables) {
+      if (v.name != q.name) continue;
+      listed = true;
+      if (v.fixed) {
+        if (*v.fixed < q.lower || *v.fixed > q.upper)
+          throw InputError("--within-calibration: " + v.name + " is fixed at " + number(*v.fixed) +
+                           ", outside " + where(q));
+        continue;
+      }
+      if (v.upper < q.lower || v.lower > q.upper)
+        throw InputError("--within-calibration: " + v.name + "'s bounds [" + number(v.lower) + ", " +
+                         number(v.upper) + "] miss " + where(q));
+      v.lower = std::max(v.lower, q.lower);
+      v.upper = std::min(v.upper, q.upper);
+      if (v.lower == v.upper) v.fixed = v.lower;  // the data saw one value only
+    }
+    if (!listed) {
+      const double v = calibrated_quantity(p.base, q.name);
+      if (v < q.lower || v > q.upper)
+        throw InputError("--within-calibration: " + q.name + " = " + number(v) + " is outside " +
+                         where(q) + ", and the optimiser does not move it");
+    }
+  }
+  p.within = range;
 }
 
 void validate_design(const DesignProblem& p) {

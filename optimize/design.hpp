@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/calibrated_range.hpp"
 #include "models/model.hpp"
 #include "optimize/search.hpp"
 
@@ -52,6 +53,8 @@ struct DesignProblem {
   std::vector<double> robust_gravities_m_s2;
   double fin_height_tolerance_mm = 0.0;
   PredictOptions predict;
+  // Keep every design inside the calibration's range (see keep_within_calibrated_range).
+  std::optional<CalibratedRange> within;
 };
 
 struct DesignPoint {
@@ -75,6 +78,13 @@ struct DesignResult {
 // Throws InputError for bounds that cross, fixed values outside bounds or constraints that
 // no point within the bounds can meet (naming which).
 void validate_design(const DesignProblem& p);
+
+// Restricts the problem to the range of operating points the model's calibration was fitted
+// over: each free variable's bounds are intersected with its calibrated range, and Gamma's
+// range becomes a constraint (calibrated_gamma_min/max). InputError, naming the quantity, when
+// a fixed variable, the bed depth or a gravity the design is valued at lies outside the range
+// (the optimiser cannot move them), or when a variable's bounds miss its range.
+void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range);
 
 DesignResult optimize_design(const DesignProblem& p, const SearchSettings& settings);
 

@@ -16,11 +16,23 @@ json=$("$vibcon" predict --json --amplitude-mm 0.9 --frequency-hz 50)
 for key in conveying_velocity_mm_s flow_state conveying_rate_per_s provenance scenario_hash commit; do
   grep -q "\"$key\"" <<<"$json" || fail "predict --json lacks $key"
 done
+# The shipped layered calibration says whether a point lies inside the DEM range it was fitted on.
+"$vibcon" predict -m layered --amplitude-mm 0.4 --frequency-hz 40 | grep -q "range     inside" \
+  || fail "predict inside the calibrated range"
+"$vibcon" predict -m layered --amplitude-mm 1.0 --frequency-hz 40 \
+  | grep -q "OUTSIDE.*amplitude_mm = 1 is above" || fail "predict outside the calibrated range"
+"$vibcon" predict -m layered --json --amplitude-mm 1.0 | grep -q '"inside": false' \
+  || fail "predict --json calibrated_range"
 "$vibcon" predict --amplitude-mm 0.9 --frequency-hz 50 --trajectory traj.csv >/dev/null
 head -1 traj.csv | grep -q '^# ' || fail "trajectory provenance"
 grep -q '^time_s,' traj.csv || fail "trajectory header"
 
 "$vibcon" sweep --preset table1-no1 -o a.csv -q >/dev/null
+"$vibcon" sweep -m layered --amplitudes-mm 0.4,1.0 --no-plot -o range.csv -q | grep -q "1 of 2 points inside" \
+  || fail "sweep calibrated-range count"
+grep -v '^#' range.csv | head -1 | grep -q ',in_calibrated_range$' || fail "sweep in_calibrated_range column"
+[ "$(grep -v '^#' range.csv | tail -n +2 | cut -d, -f11 | tr '\n' ' ')" = "1 0 " ] \
+  || fail "sweep in_calibrated_range values"
 for f in a.csv a.png a.svg; do [ -s "$f" ] || fail "sweep did not write $f"; done
 "$vibcon" sweep --amplitudes-mm 0.3:0.9:0.3 --frequencies-hz 40,60 -o map.csv -q -j 1 >/dev/null
 "$vibcon" sweep --amplitudes-mm 0.3:0.9:0.3 --frequencies-hz 40,60 -o map2.csv -q -j 2 >/dev/null

@@ -3,8 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <tuple>
 
+#include "core/design_variables.hpp"
 #include "core/input_error.hpp"
+#include "core/metrics.hpp"
 #include "models/single_body.hpp"
 #include "optimize/design.hpp"
 
@@ -86,4 +89,62 @@ TEST_CASE("bad designs are refused before any search") {
   p.variables.push_back({"fin_pitch_mm", 0.1, 1.0, {}});
   CHECK_THROWS_AS(validate_design(p), InputError);
   CHECK_THROWS_AS(parse_design_objective("speed"), InputError);
+}
+
+namespace {
+// The range of two data points spanning the small problem's space, Gamma capped at 9.
+CalibratedRange small_range() {
+  Scenario lo = paper_scenario(), hi = paper_scenario();
+  for (auto [s, a, f, t, ta, tb, h] : {std::tuple{&lo, 0.2, 40.0, 3.0, 1.5, 0.4, 0.3},
+                                       std::tuple{&hi, 0.95, 60.0, 7.0, 3.0, 0.6, 0.5}}) {
+    set_design_variable(*s, "amplitude_mm", a);
+    set_design_variable(*s, "frequency_hz", f);
+    set_design_variable(*s, "incline_deg", t);
+    set_design_variable(*s, "tan_alpha", ta);
+    set_design_variable(*s, "tan_beta", tb);
+    set_design_variable(*s, "fin_height_mm", h);
+  }
+  CalibratedRange r = calibrated_range_of({lo, hi});
+  for (QuantityRange& q : r.ranges)
+    if (q.name == "vibration_strength") q.upper = 9.0;
+  return r;
+}
+}  // namespace
+
+TEST_CASE("within the calibrated range: bounds cut to it, Gamma capped, the optimum inside") {
+  DesignProblem p = small_problem();
+  const CalibratedRange range = small_range();
+  keep_within_calibrated_range(p, range);
+  CHECK(p.variables[0].upper == Approx(0.95));  // amplitude 0.85..1.05 cut to the data's 0.95
+  CHECK(p.variables[1].lower == 45.0);          // frequency 45..55 already inside 40..60
+  const DesignResult r = optimize_design(p, quick());
+  REQUIRE(r.feasible);
+  bool gamma_constrained = false;
+  for (const auto& [name, g] : design_constraint_values(p, r.optimum.values)) {
+    INFO(name);
+    CHECK(g <= 1e-9);
+    gamma_constrained |= name == "calibrated_gamma_max";
+  }
+  CHECK(gamma_constrained);
+  CHECK(vibration_strength(r.optimum.scenario) <= 9.0 * (1.0 + 1e-9));
+  // Unrestricted, the same search goes past Gamma 9 (more drive conveys faster here).
+  const DesignResult free = optimize_design(small_problem(), quick());
+  CHECK(vibration_strength(free.optimum.scenario) > 9.0);
+  CHECK(outside_calibrated_range(range, r.optimum.scenario).empty());
+}
+
+TEST_CASE("within the calibrated range: what the optimiser cannot move must already be inside") {
+  const CalibratedRange range = small_range();
+  DesignProblem p = small_problem();
+  p.variables[3] = {"incline_deg", 8.0, 8.0, 8.0};
+  CHECK_THROWS_WITH(keep_within_calibrated_range(p, range), Catch::Matchers::Contains("incline_deg is fixed at 8"));
+  p = small_problem();
+  p.base.bed.depth_m = 2e-3;
+  CHECK_THROWS_WITH(keep_within_calibrated_range(p, range), Catch::Matchers::Contains("bed_depth_mm = 2"));
+  p = small_problem();
+  p.robust_gravities_m_s2 = {1.62};
+  CHECK_THROWS_WITH(keep_within_calibrated_range(p, range), Catch::Matchers::Contains("gravity_m_s2 = 1.62"));
+  p = small_problem();
+  p.variables[1] = {"frequency_hz", 65.0, 80.0, {}};
+  CHECK_THROWS_WITH(keep_within_calibrated_range(p, range), Catch::Matchers::Contains("miss the calibrated range"));
 }
