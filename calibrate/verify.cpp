@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/input_error.hpp"
+#include "core/metrics.hpp"
 #include "core/units.hpp"
 
 namespace vibcon::calibrate {
@@ -31,17 +33,14 @@ double median(std::vector<double> v) {
 
 VerifySummary verify_model(const Model& model, const ParameterValues& params, const std::string& calibration,
                            const std::vector<DataPoint>& points, const PredictOptions& options) {
-  VerifySummary s;
-  s.model = model.name();
-  s.calibration = calibration;
-  std::vector<double> errors, times, ratios;
-  int within = 0, noise = 0, agree = 0;
+  std::vector<VerifyRow> rows;
   for (const DataPoint& p : points) {
     const auto t0 = std::chrono::steady_clock::now();
     const Prediction pred = model.predict(p.scenario, params, options);
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     VerifyRow r;
     r.id = p.id;
+    r.gamma = vibration_strength(p.scenario);
     r.dem_m_s = *p.velocity_m_s;
     r.dem_spread_m_s = p.velocity_spread_m_s;
     r.dem_standard_error_m_s = mean_sigma(p.velocity_spread_m_s, p.periods);
@@ -54,15 +53,27 @@ VerifySummary verify_model(const Model& model, const ParameterValues& params, co
     r.state_ok = r.dem_state == r.model_state;
     r.dem_time_s = p.dem_wall_time_s;
     r.model_time_s = t;
+    rows.push_back(r);
+  }
+  return summarize_rows(model.name(), calibration, std::move(rows));
+}
+
+VerifySummary summarize_rows(const std::string& model, const std::string& calibration, std::vector<VerifyRow> rows) {
+  VerifySummary s;
+  s.model = model;
+  s.calibration = calibration;
+  std::vector<double> errors, times, ratios;
+  int within = 0, noise = 0, agree = 0;
+  for (const VerifyRow& r : rows) {
     errors.push_back(std::abs(r.error_m_s));
-    times.push_back(t);
-    if (r.dem_time_s > 0.0 && t > 0.0) ratios.push_back(r.dem_time_s / t);
+    times.push_back(r.model_time_s);
+    if (r.dem_time_s > 0.0 && r.model_time_s > 0.0) ratios.push_back(r.dem_time_s / r.model_time_s);
     within += r.within_goal;
     noise += r.within_noise;
     agree += r.state_ok;
-    s.rows.push_back(r);
   }
-  const double n = static_cast<double>(points.size());
+  const double n = static_cast<double>(rows.size());
+  s.rows = std::move(rows);
   s.median_abs_error_m_s = median(errors);
   s.worst_abs_error_m_s = errors.empty() ? std::nan("") : *std::max_element(errors.begin(), errors.end());
   s.within_goal_rate = n > 0 ? within / n : std::nan("");
@@ -71,6 +82,23 @@ VerifySummary verify_model(const Model& model, const ParameterValues& params, co
   s.median_model_time_s = median(times);
   s.median_time_ratio = median(ratios);
   return s;
+}
+
+std::vector<GammaBand> by_gamma(const VerifySummary& s, const std::vector<double>& edges) {
+  for (size_t i = 0; i < edges.size(); ++i)
+    if (!std::isfinite(edges[i]) || edges[i] <= 0.0 || (i > 0 && edges[i] <= edges[i - 1]))
+      throw InputError("--gamma-bands: edges must be finite, > 0 and increasing (got " +
+                       std::to_string(edges[i]) + " at position " + std::to_string(i + 1) + ")");
+  std::vector<GammaBand> bands;
+  for (size_t i = 0; i <= edges.size(); ++i) {
+    const double lo = i == 0 ? 0.0 : edges[i - 1];
+    const double hi = i == edges.size() ? INFINITY : edges[i];
+    std::vector<VerifyRow> rows;
+    for (const VerifyRow& r : s.rows)
+      if (r.gamma >= lo && r.gamma < hi) rows.push_back(r);
+    if (!rows.empty()) bands.push_back({lo, hi, summarize_rows(s.model, s.calibration, std::move(rows))});
+  }
+  return bands;
 }
 
 }  // namespace vibcon::calibrate

@@ -2,7 +2,8 @@
 // DEM v_c and spread, the model's v_c, the error, whether the states agree, and both times;
 // per model the median and worst |error|, the share within the goal (20 % or 0.5 mm/s,
 // whichever is larger), the share within the DEM's own noise (2 standard errors of its mean),
-// the state agreement rate and the DEM/model time ratio.
+// the state agreement rate and the DEM/model time ratio; the same summary by bands of Gamma,
+// because a reduced model's error grows where the DEM's bed is thrown.
 #pragma once
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ namespace vibcon::calibrate {
 
 struct VerifyRow {
   std::string id;
+  double gamma;  // vibration strength of the point
   double dem_m_s, dem_spread_m_s;
   double dem_standard_error_m_s;  // of the DEM's mean: spread / sqrt(periods)
   double model_m_s;
@@ -42,5 +44,16 @@ std::vector<DataPoint> held_out_points(const Dataset& d, bool all);
 
 VerifySummary verify_model(const Model& model, const ParameterValues& params, const std::string& calibration,
                            const std::vector<DataPoint>& points, const PredictOptions& options);
+
+// The summary statistics of these rows (NaN rates and medians for none).
+VerifySummary summarize_rows(const std::string& model, const std::string& calibration, std::vector<VerifyRow> rows);
+
+struct GammaBand {
+  double lower, upper;  // lower <= Gamma < upper (upper infinite for the last band)
+  VerifySummary summary;
+};
+// Bands [0, e1), [e1, e2), ..., [ek, inf) of the summary's rows; bands without a point are left
+// out. InputError unless the edges are finite, positive and increasing.
+std::vector<GammaBand> by_gamma(const VerifySummary& s, const std::vector<double>& edges);
 
 }  // namespace vibcon::calibrate

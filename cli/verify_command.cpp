@@ -28,6 +28,7 @@ struct VerifyOptionsCli {
   std::string plot_prefix;
   std::string json_path;
   bool all = false;
+  std::vector<double> gamma_bands;  // band edges of the per-Gamma summaries
 };
 
 std::string calibration_for(const VerifyOptionsCli& o, const std::string& model) {
@@ -39,25 +40,52 @@ std::string calibration_for(const VerifyOptionsCli& o, const std::string& model)
   return "";
 }
 
-void print_summary(const calibrate::VerifySummary& s) {
+void print_stats(const char* label, const calibrate::VerifySummary& s) {
+  auto mm = [](double v) { return units::m_to_mm(v); };
+  std::printf("  %s: median |error| %.3f mm/s, worst %.3f mm/s, within goal %.0f %%, within 2 DEM se %.0f %%, "
+              "states agree %.0f %%, model %.2f ms per point, DEM/model time %.3g\n",
+              label, mm(s.median_abs_error_m_s), mm(s.worst_abs_error_m_s), 100 * s.within_goal_rate,
+              100 * s.within_noise_rate, 100 * s.state_agreement_rate, 1e3 * s.median_model_time_s, s.median_time_ratio);
+}
+
+std::string band_label(const calibrate::GammaBand& b) {
+  char text[96];
+  if (std::isinf(b.upper))
+    std::snprintf(text, sizeof text, "Gamma >= %g (%zu points)", b.lower, b.summary.rows.size());
+  else
+    std::snprintf(text, sizeof text, "Gamma %g-%g (%zu points)", b.lower, b.upper, b.summary.rows.size());
+  return text;
+}
+
+void print_summary(const calibrate::VerifySummary& s, const std::vector<calibrate::GammaBand>& bands) {
   auto mm = [](double v) { return units::m_to_mm(v); };
   std::printf("\n%s model (%s)\n", s.model.c_str(), s.calibration.c_str());
-  std::printf("  %-14s %10s %8s %7s %10s %9s %5s %5s %6s %6s %10s %10s\n", "point", "DEM mm/s", "spread", "se",
-              "model", "error", "goal", "2se", "states", "agree", "DEM s", "model ms");
+  std::printf("  %-14s %6s %10s %8s %7s %10s %9s %5s %5s %6s %6s %10s %10s\n", "point", "Gamma", "DEM mm/s",
+              "spread", "se", "model", "error", "goal", "2se", "states", "agree", "DEM s", "model ms");
   for (const auto& r : s.rows)
-    std::printf("  %-14s %+10.3f %8.3f %7.3f %+10.3f %+9.3f %5s %5s %3d>%-2d %6s %10.1f %10.2f\n", r.id.c_str(),
-                mm(r.dem_m_s), mm(r.dem_spread_m_s), mm(r.dem_standard_error_m_s), mm(r.model_m_s),
+    std::printf("  %-14s %6.2f %+10.3f %8.3f %7.3f %+10.3f %+9.3f %5s %5s %3d>%-2d %6s %10.1f %10.2f\n", r.id.c_str(),
+                r.gamma, mm(r.dem_m_s), mm(r.dem_spread_m_s), mm(r.dem_standard_error_m_s), mm(r.model_m_s),
                 mm(r.error_m_s), r.within_goal ? "yes" : "no", r.within_noise ? "yes" : "no",
                 state_number(r.dem_state), state_number(r.model_state), r.state_ok ? "yes" : "NO", r.dem_time_s,
                 1e3 * r.model_time_s);
-  std::printf("  summary: median |error| %.3f mm/s, worst %.3f mm/s, within goal %.0f %%, within 2 DEM se %.0f %%, "
-              "states agree %.0f %%, model %.2f ms per point, DEM/model time %.3g\n",
-              mm(s.median_abs_error_m_s), mm(s.worst_abs_error_m_s), 100 * s.within_goal_rate,
-              100 * s.within_noise_rate, 100 * s.state_agreement_rate, 1e3 * s.median_model_time_s, s.median_time_ratio);
+  print_stats("summary", s);
+  for (const auto& b : bands) print_stats(band_label(b).c_str(), b.summary);
+}
+
+nlohmann::json stats_json(const calibrate::VerifySummary& s) {
+  return {{"points", s.rows.size()},
+          {"median_abs_error_mm_s", units::m_to_mm(s.median_abs_error_m_s)},
+          {"worst_abs_error_mm_s", units::m_to_mm(s.worst_abs_error_m_s)},
+          {"within_goal_rate", s.within_goal_rate},
+          {"within_2_dem_se_rate", s.within_noise_rate},
+          {"state_agreement_rate", s.state_agreement_rate},
+          {"median_model_time_s", s.median_model_time_s},
+          {"median_dem_to_model_time_ratio", s.median_time_ratio}};
 }
 
 void run(const VerifyOptionsCli& o) {
   if (o.data.empty()) throw InputError("--data: give at least one dataset");
+  calibrate::by_gamma(calibrate::VerifySummary{}, o.gamma_bands);  // checks the edges before any work
   std::vector<const Model*> models;
   for (const auto& name : o.models.empty() ? model_names() : o.models) models.push_back(&find_model(name));
   std::vector<calibrate::DataPoint> points;
@@ -93,25 +121,37 @@ void run(const VerifyOptionsCli& o) {
     if (!d["dem_engine"].get<std::string>().empty())
       std::printf("  data %s: DEM engine %s\n", d["path"].get<std::string>().c_str(), d["dem_engine"].get<std::string>().c_str());
   std::vector<calibrate::VerifySummary> summaries;
+  std::vector<std::vector<calibrate::GammaBand>> bands;
   for (size_t k = 0; k < models.size(); ++k) {
     summaries.push_back(calibrate::verify_model(*models[k], params[k].first, params[k].second, points, PredictOptions{}));
-    print_summary(summaries.back());
+    bands.push_back(o.gamma_bands.empty() ? std::vector<calibrate::GammaBand>{}
+                                          : calibrate::by_gamma(summaries.back(), o.gamma_bands));
+    print_summary(summaries.back(), bands.back());
   }
   if (!o.json_path.empty()) {
     nlohmann::json j = {{"points", points.size()}, {"datasets", datasets}, {"models", nlohmann::json::array()}};
-    for (const auto& s : summaries) {
+    for (size_t k = 0; k < summaries.size(); ++k) {
+      const auto& s = summaries[k];
       nlohmann::json rows = nlohmann::json::array();
       for (const auto& r : s.rows)
-        rows.push_back({{"id", r.id}, {"dem_v_c_mm_s", units::m_to_mm(r.dem_m_s)}, {"dem_spread_mm_s", units::m_to_mm(r.dem_spread_m_s)},
+        rows.push_back({{"id", r.id}, {"gamma", r.gamma}, {"dem_v_c_mm_s", units::m_to_mm(r.dem_m_s)}, {"dem_spread_mm_s", units::m_to_mm(r.dem_spread_m_s)},
                         {"dem_standard_error_mm_s", units::m_to_mm(r.dem_standard_error_m_s)},
                         {"model_v_c_mm_s", units::m_to_mm(r.model_m_s)}, {"error_mm_s", units::m_to_mm(r.error_m_s)},
                         {"within_goal", r.within_goal}, {"within_2_dem_se", r.within_noise}, {"dem_state", state_number(r.dem_state)},
                         {"model_state", state_number(r.model_state)}, {"dem_time_s", r.dem_time_s}, {"model_time_s", r.model_time_s}});
-      j["models"].push_back({{"model", s.model}, {"calibration", s.calibration}, {"rows", rows},
-                             {"median_abs_error_mm_s", units::m_to_mm(s.median_abs_error_m_s)},
-                             {"worst_abs_error_mm_s", units::m_to_mm(s.worst_abs_error_m_s)},
-                             {"within_goal_rate", s.within_goal_rate}, {"within_2_dem_se_rate", s.within_noise_rate}, {"state_agreement_rate", s.state_agreement_rate},
-                             {"median_model_time_s", s.median_model_time_s}, {"median_dem_to_model_time_ratio", s.median_time_ratio}});
+      nlohmann::json m = stats_json(s);
+      m["model"] = s.model;
+      m["calibration"] = s.calibration;
+      m["rows"] = rows;
+      nlohmann::json jb = nlohmann::json::array();
+      for (const auto& b : bands[k]) {
+        nlohmann::json e = stats_json(b.summary);
+        e["gamma_lower"] = b.lower;
+        e["gamma_upper"] = std::isinf(b.upper) ? nlohmann::json() : nlohmann::json(b.upper);
+        jb.push_back(e);
+      }
+      m["gamma_bands"] = jb;
+      j["models"].push_back(m);
     }
     j["provenance"] = provenance(points.front().scenario, 0);
     write_file_atomically(o.json_path, j.dump(2) + "\n");
@@ -154,6 +194,9 @@ void register_verify_command(CLI::App& app) {
   cmd->add_option("--plot", o->plot_prefix, "Parity plot: writes PREFIX.png and PREFIX.svg");
   cmd->add_option("--json", o->json_path, "Write the tables and summaries as JSON");
   cmd->add_flag("--all", o->all, "Verify on every DEM point, not only the held-out ones");
+  cmd->add_option("--gamma-bands", o->gamma_bands,
+                  "Also summarise by bands of Gamma with these edges (comma list, e.g. 4 or 3,4.5)")
+      ->delimiter(',');
   cmd->callback([o] { run(*o); });
 }
 

@@ -3,7 +3,11 @@
 // goal's bound is max(20 %, 0.5 mm/s).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "calibrate/verify.hpp"
+#include "core/input_error.hpp"
+#include "core/metrics.hpp"
 #include "calibrate_test_support.hpp"
 
 using namespace vibcon;
@@ -62,4 +66,35 @@ TEST_CASE("verify: the goal is 20 % of the DEM value or 0.5 mm/s, whichever is l
   CHECK(within_goal(-9.9e-3, -12.0e-3));   // 2.1 <= 2.4
   CHECK_FALSE(within_goal(-9.5e-3, -12.0e-3));
   CHECK(within_goal(0.0, 0.4e-3));
+}
+
+TEST_CASE("verify by Gamma: each band summarises its own points, empty bands left out",
+          "[calibrate][verify]") {
+  const Model& m = find_model("layered");
+  const ParameterValues p = resolve_parameters(m, {});
+  // Gamma 1.29, 2.58, 4.03, 4.35.
+  auto points = test::synthetic_points(m, p, drives, 0.0, 1);
+  for (auto& d : points) d.velocity_spread_m_s = 0.1e-3;
+  // The DEM of the two strong drives lies 5 mm/s off the model: only the upper band misses.
+  for (size_t i = 2; i < points.size(); ++i) *points[i].velocity_m_s += 5e-3;
+  const VerifySummary s = verify_model(m, p, "test", points, PredictOptions{});
+  CHECK(s.rows[1].gamma == Approx(vibration_strength(points[1].scenario)));
+  const auto bands = by_gamma(s, {1.0, 2.0, 3.0});
+  REQUIRE(bands.size() == 3);  // [0, 1) holds no point
+  CHECK(bands[0].lower == 1.0);
+  CHECK(bands[0].upper == 2.0);
+  CHECK(bands[0].summary.rows.size() == 1);
+  CHECK(bands[1].summary.rows.size() == 1);
+  CHECK(bands[2].lower == 3.0);
+  CHECK(std::isinf(bands[2].upper));
+  REQUIRE(bands[2].summary.rows.size() == 2);
+  CHECK(bands[0].summary.within_goal_rate == 1.0);
+  CHECK(bands[0].summary.median_abs_error_m_s == 0.0);
+  CHECK(bands[2].summary.within_goal_rate == 0.0);
+  CHECK(bands[2].summary.median_abs_error_m_s == Approx(5e-3));
+  CHECK(s.within_goal_rate == 0.5);
+  CHECK(by_gamma(s, {}).size() == 1);
+  CHECK_THROWS_AS(by_gamma(s, {3.0, 2.0}), InputError);
+  CHECK_THROWS_AS(by_gamma(s, {0.0}), InputError);
+  CHECK_THROWS_AS(by_gamma(s, {NAN}), InputError);
 }

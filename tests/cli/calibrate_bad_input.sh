@@ -63,6 +63,10 @@ expect_rejected "a periodic cell for LIGGGHTS" "point a-01, --engine liggghts: -
   campaign "$work/cell.toml" --engine liggghts --cache "$work/out/cache" -o "$work/out/d.json"
 expect_rejected "calibration of another model" "not \"layered\"" \
   verify -d "$work/good.json" --all -m layered --calibration "layered=$work/wrong-model.json" --json "$work/out/v.json"
+expect_rejected "Gamma bands out of order" "--gamma-bands: edges must be finite, > 0 and increasing" \
+  verify -d "$work/good.json" --all -m layered --gamma-bands 4,3 --json "$work/out/v.json"
+expect_rejected "a Gamma band edge of zero" "--gamma-bands" \
+  verify -d "$work/good.json" --all -m layered --gamma-bands 0 --json "$work/out/v.json"
 
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]
