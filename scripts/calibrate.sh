@@ -16,5 +16,5 @@ mkdir -p data/calibrations
   --bounds tip_shear_friction=0.5:10 --bounds floor_drag_hz=0:3000 --bounds film_fluidity=0:20 \
   --bounds film_onset_lift=0:4 --bounds film_span_lift=0.1:5 \
   --starts 6 --global-evaluations 1000 --max-periods 100 -o data/calibrations/layered.json
-"$vibcon" verify -d data/datasets/verification-dem.json --plot data/calibrations/verify-parity \
+"$vibcon" verify -d data/datasets/verification-dem.json --gamma-bands 4 --plot data/calibrations/verify-parity \
   --json data/calibrations/verify.json | tee data/calibrations/verify.txt
