@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "core/design_variables.hpp"
 #include "core/input_error.hpp"
@@ -48,12 +47,7 @@ CalibratedRange calibrated_range_of(const std::vector<Scenario>& scenarios) {
 }
 
 namespace {
-std::string text(double x) {
-  std::ostringstream o;
-  o.precision(4);
-  o << x;
-  return o.str();
-}
+std::string text(double x) { return format_number(x, 4); }
 }  // namespace
 
 std::vector<std::string> outside_calibrated_range(const CalibratedRange& range, const Scenario& s) {

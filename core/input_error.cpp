@@ -6,17 +6,15 @@
 
 namespace vibcon {
 
-namespace {
-std::string format_value(double v) {
+std::string format_number(double value, int significant_digits) {
   std::ostringstream out;
-  out.precision(10);
-  out << v;
+  out.precision(significant_digits);
+  out << value;
   return out.str();
 }
-}  // namespace
 
 void throw_bad_field(const std::string& field, double value, const std::string& requirement) {
-  throw_bad_field(field, format_value(value), requirement);
+  throw_bad_field(field, format_number(value), requirement);
 }
 
 void throw_bad_field(const std::string& field, const std::string& value,
@@ -56,14 +54,14 @@ void require_in_closed(const std::string& field, double value, double lo, double
   require_finite(field, value);
   if (!(value >= lo && value <= hi))
     throw_bad_field(field, value,
-                    "must be in [" + format_value(lo) + ", " + format_value(hi) + "]");
+                    "must be in [" + format_number(lo) + ", " + format_number(hi) + "]");
 }
 
 void require_in_open(const std::string& field, double value, double lo, double hi) {
   require_finite(field, value);
   if (!(value > lo && value < hi))
     throw_bad_field(field, value,
-                    "must be in (" + format_value(lo) + ", " + format_value(hi) + ")");
+                    "must be in (" + format_number(lo) + ", " + format_number(hi) + ")");
 }
 
 }  // namespace vibcon

@@ -26,6 +26,9 @@ void require_in_open(const std::string& field, double value, double lo, double h
 
 // The whole of `text` as a finite number; InputError "<field> = <text>: must be a finite
 // number" otherwise (trailing characters, NaN and infinities included).
+// A value as a message shows it: shortest form, this many significant digits at most.
+std::string format_number(double value, int significant_digits = 10);
+
 double parse_finite_number(const std::string& field, const std::string& text);
 
 }  // namespace vibcon

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "core/design_variables.hpp"
 #include "core/input_error.hpp"
@@ -50,12 +49,7 @@ std::string objective_unit(DesignObjective o) {
 
 namespace {
 
-std::string number(double v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << v;
-  return o.str();
-}
+std::string number(double v) { return format_number(v, 6); }
 
 const DesignVariable* find_variable(const DesignProblem& p, const std::string& name) {
   for (const auto& v : p.variables)

@@ -15,15 +15,20 @@ using namespace vibcon::calibrate;
 
 namespace {
 const std::vector<std::pair<double, double>> drives = {{0.2, 40}, {0.4, 40}, {0.4, 50}, {0.3, 60}};
+
+// The layered model's own predictions at the drives as DEM points, mean known to 0.1 mm/s.
+std::vector<DataPoint> own_predictions(const Model& m, const ParameterValues& p) {
+  auto points = test::synthetic_points(m, p, drives, 0.0, 1);
+  for (auto& d : points) d.velocity_spread_m_s = 0.1e-3;
+  return points;
 }
+}  // namespace
 
 TEST_CASE("verify: a model against its own predictions has no error and agrees everywhere",
           "[calibrate][verify]") {
   const Model& m = find_model("layered");
   const ParameterValues p = resolve_parameters(m, {});
-  auto points = test::synthetic_points(m, p, drives, 0.0, 1);
-  for (auto& d : points) d.velocity_spread_m_s = 0.1e-3;
-  const VerifySummary s = verify_model(m, p, "test", points, PredictOptions{});
+  const VerifySummary s = verify_model(m, p, "test", own_predictions(m, p), PredictOptions{});
   REQUIRE(s.rows.size() == drives.size());
   for (const auto& r : s.rows) {
     CHECK(r.error_m_s == 0.0);
@@ -73,8 +78,7 @@ TEST_CASE("verify by Gamma: each band summarises its own points, empty bands lef
   const Model& m = find_model("layered");
   const ParameterValues p = resolve_parameters(m, {});
   // Gamma 1.29, 2.58, 4.03, 4.35.
-  auto points = test::synthetic_points(m, p, drives, 0.0, 1);
-  for (auto& d : points) d.velocity_spread_m_s = 0.1e-3;
+  auto points = own_predictions(m, p);
   // The DEM of the two strong drives lies 5 mm/s off the model: only the upper band misses.
   for (size_t i = 2; i < points.size(); ++i) *points[i].velocity_m_s += 5e-3;
   const VerifySummary s = verify_model(m, p, "test", points, PredictOptions{});
