@@ -84,11 +84,15 @@ VerifySummary summarize_rows(const std::string& model, const std::string& calibr
   return s;
 }
 
-std::vector<GammaBand> by_gamma(const VerifySummary& s, const std::vector<double>& edges) {
+void check_gamma_band_edges(const std::vector<double>& edges) {
   for (size_t i = 0; i < edges.size(); ++i)
     if (!std::isfinite(edges[i]) || edges[i] <= 0.0 || (i > 0 && edges[i] <= edges[i - 1]))
       throw InputError("--gamma-bands: edges must be finite, > 0 and increasing (got " +
                        std::to_string(edges[i]) + " at position " + std::to_string(i + 1) + ")");
+}
+
+std::vector<GammaBand> by_gamma(const VerifySummary& s, const std::vector<double>& edges) {
+  check_gamma_band_edges(edges);
   std::vector<GammaBand> bands;
   for (size_t i = 0; i <= edges.size(); ++i) {
     const double lo = i == 0 ? 0.0 : edges[i - 1];

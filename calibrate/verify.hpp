@@ -52,8 +52,10 @@ struct GammaBand {
   double lower, upper;  // lower <= Gamma < upper (upper infinite for the last band)
   VerifySummary summary;
 };
+// InputError unless the band edges are finite, positive and increasing.
+void check_gamma_band_edges(const std::vector<double>& edges);
 // Bands [0, e1), [e1, e2), ..., [ek, inf) of the summary's rows; bands without a point are left
-// out. InputError unless the edges are finite, positive and increasing.
+// out. The edges are checked as above.
 std::vector<GammaBand> by_gamma(const VerifySummary& s, const std::vector<double>& edges);
 
 }  // namespace vibcon::calibrate

@@ -28,16 +28,6 @@ std::optional<calibrate::Calibration> calibration_of(const ModelOptions& o, cons
 }
 }  // namespace
 
-std::string chosen_calibration(const ModelOptions& o, const Model& model) {
-  const auto c = calibration_of(o, model);
-  return c ? c->label : "model defaults";
-}
-
-std::optional<CalibratedRange> chosen_calibrated_range(const ModelOptions& o, const Model& model) {
-  const auto c = calibration_of(o, model);
-  return c ? c->range : std::nullopt;
-}
-
 nlohmann::json calibrated_range_report(const std::optional<CalibratedRange>& range, const Scenario& s) {
   if (!range) return nullptr;
   const std::vector<std::string> outside = outside_calibrated_range(*range, s);
@@ -56,7 +46,7 @@ std::string calibrated_range_line(const std::optional<CalibratedRange>& range, c
 
 const Model& chosen_model(const ModelOptions& o) { return find_model(o.model); }
 
-ParameterValues chosen_parameters(const ModelOptions& o, const Model& model) {
+ModelChoice chosen_parameters(const ModelOptions& o, const Model& model) {
   const auto calibration = calibration_of(o, model);
   ParameterValues given = calibration ? calibration->parameters : ParameterValues{};
   for (const auto& item : o.params) {
@@ -66,7 +56,8 @@ ParameterValues chosen_parameters(const ModelOptions& o, const Model& model) {
     const std::string name = item.substr(0, eq), text = item.substr(eq + 1);
     given[name] = parse_finite_number("--param " + name, text);
   }
-  return resolve_parameters(model, given);
+  return {resolve_parameters(model, given), calibration ? calibration->label : "model defaults",
+          calibration ? calibration->range : std::nullopt};
 }
 
 }  // namespace vibcon::cli

@@ -22,14 +22,15 @@ struct ModelOptions {
 void add_model_options(CLI::App& cmd, ModelOptions& opts);
 // The chosen model; InputError for an unknown name.
 const Model& chosen_model(const ModelOptions& opts);
-// The calibration's values (see ModelOptions::calibration), then the --param overrides, checked
-// against the model's declared parameters.
-ParameterValues chosen_parameters(const ModelOptions& opts, const Model& model);
-// Where chosen_parameters took its starting values: a calibration file, or "model defaults".
-std::string chosen_calibration(const ModelOptions& opts, const Model& model);
-// The calibrated range of that calibration; none for the model defaults or a file that records
-// no range.
-std::optional<CalibratedRange> chosen_calibrated_range(const ModelOptions& opts, const Model& model);
+// What a model command runs with, from one reading of its calibration file.
+struct ModelChoice {
+  // The calibration's values (see ModelOptions::calibration), then the --param overrides,
+  // checked against the model's declared parameters.
+  ParameterValues parameters;
+  std::string calibration;  // where they started: a calibration's label, or "model defaults"
+  std::optional<CalibratedRange> range;  // none for the defaults or a file without a range
+};
+ModelChoice chosen_parameters(const ModelOptions& opts, const Model& model);
 // "calibrated_range": {"inside", "outside": [...]} for a result file; null without a range.
 nlohmann::json calibrated_range_report(const std::optional<CalibratedRange>& range, const Scenario& s);
 // One line for a person: inside the range, or which quantities leave it; empty without a range.

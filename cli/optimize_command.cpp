@@ -226,7 +226,8 @@ void run(const OptimizeOptionsCli& o) {
   DesignProblem p;
   p.base = build_scenario(o.scenario);
   p.model = &chosen_model(o.model);
-  p.parameters = chosen_parameters(o.model, *p.model);
+  const ModelChoice choice = chosen_parameters(o.model, *p.model);
+  p.parameters = choice.parameters;
   p.variables = default_design_variables();
   p.predict.max_periods = 200;  // per evaluation; chaotic designs are valued conservatively anyway
   SearchSettings ss;
@@ -234,8 +235,8 @@ void run(const OptimizeOptionsCli& o) {
   ss.starts = std::max(2, ss.threads);
   if (!o.design_path.empty()) read_design_file(o.design_path, p, ss);
   apply_flags(o, p, ss);
-  const std::string calibration = chosen_calibration(o.model, *p.model);
-  const std::optional<CalibratedRange> range = chosen_calibrated_range(o.model, *p.model);
+  const std::string& calibration = choice.calibration;
+  const std::optional<CalibratedRange>& range = choice.range;
   if (o.within_calibration) {
     if (!range)
       throw InputError("--within-calibration: the " + p.model->name() + " model's parameters come from " +

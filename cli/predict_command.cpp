@@ -70,7 +70,8 @@ void run(const PredictOptionsCli& o) {
   if (!o.trajectory_csv.empty()) require_writable_output("--trajectory", o.trajectory_csv);
   const Scenario s = build_scenario(o.scenario);
   const Model& model = chosen_model(o.model);
-  const ParameterValues params = chosen_parameters(o.model, model);
+  const ModelChoice choice = chosen_parameters(o.model, model);
+  const ParameterValues& params = choice.parameters;
   PredictOptions po;
   po.relative_tolerance = o.tolerance;
   po.max_periods = o.max_periods;
@@ -80,8 +81,8 @@ void run(const PredictOptionsCli& o) {
   const double wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!o.trajectory_csv.empty()) write_series_csv(o.trajectory_csv, p.trajectory, s);
-  const std::string calibration = chosen_calibration(o.model, model);
-  const std::optional<CalibratedRange> range = chosen_calibrated_range(o.model, model);
+  const std::string& calibration = choice.calibration;
+  const std::optional<CalibratedRange>& range = choice.range;
   if (o.json) {
     nlohmann::json j = prediction_to_json(p);
     j["wall_time_ms"] = wall_ms;

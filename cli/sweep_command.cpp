@@ -161,7 +161,8 @@ void run(const SweepOptionsCli& o) {
   if (!o.plot_prefix.empty()) require_writable_output("--plot", o.plot_prefix + ".png");
   const Scenario base = build_scenario(o.scenario);
   const Model& model = chosen_model(o.model);
-  const ParameterValues params = chosen_parameters(o.model, model);
+  const ModelChoice choice = chosen_parameters(o.model, model);
+  const ParameterValues& params = choice.parameters;
   const std::vector<SweepAxis> axes = build_axes(o);
   const std::vector<SweepPoint> points = expand_grid(base, axes);
   size_t varying = 0;
@@ -179,8 +180,8 @@ void run(const SweepOptionsCli& o) {
   progress.finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  const std::string calibration = chosen_calibration(o.model, model);
-  const std::optional<CalibratedRange> range = chosen_calibrated_range(o.model, model);
+  const std::string& calibration = choice.calibration;
+  const std::optional<CalibratedRange>& range = choice.range;
   write_csv(o.output, axes, points, preds, base, model.name(), o.preset, calibration, range);
   std::string plot_note;
   if (plot) {

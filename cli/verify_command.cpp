@@ -85,7 +85,7 @@ nlohmann::json stats_json(const calibrate::VerifySummary& s) {
 
 void run(const VerifyOptionsCli& o) {
   if (o.data.empty()) throw InputError("--data: give at least one dataset");
-  calibrate::by_gamma(calibrate::VerifySummary{}, o.gamma_bands);  // checks the edges before any work
+  calibrate::check_gamma_band_edges(o.gamma_bands);  // before any work or output
   std::vector<const Model*> models;
   for (const auto& name : o.models.empty() ? model_names() : o.models) models.push_back(&find_model(name));
   std::vector<calibrate::DataPoint> points;

@@ -28,6 +28,17 @@ double calibrated_quantity(const Scenario& s, const std::string& name) {
   return get_design_variable(s, name);
 }
 
+bool in_range(const QuantityRange& q, double v) {
+  const double slack = 1e-9 * std::max({std::abs(q.lower), std::abs(q.upper), 1e-300});
+  return v >= q.lower - slack && v <= q.upper + slack;
+}
+
+const QuantityRange* find_range(const CalibratedRange& r, const std::string& name) {
+  for (const QuantityRange& q : r.ranges)
+    if (q.name == name) return &q;
+  return nullptr;
+}
+
 CalibratedRange calibrated_range_of(const std::vector<Scenario>& scenarios) {
   if (scenarios.empty()) throw InputError("calibrated range: no data points");
   CalibratedRange r;
@@ -58,8 +69,7 @@ std::vector<std::string> outside_calibrated_range(const CalibratedRange& range, 
   for (const QuantityRange& q : range.ranges) {
     if (is_fin_quantity(q.name) && smooth) continue;
     const double v = calibrated_quantity(s, q.name);
-    const double slack = 1e-9 * std::max({std::abs(q.lower), std::abs(q.upper), 1e-300});
-    if (v >= q.lower - slack && v <= q.upper + slack) continue;
+    if (in_range(q, v)) continue;
     out.push_back(q.name + " = " + text(v) + " is " + (v < q.lower ? "below" : "above") +
                   " the calibrated " + text(q.lower) + ".." + text(q.upper));
   }

@@ -28,12 +28,16 @@ bool is_fin_quantity(const std::string& name);
 // The quantity's value on a scenario, in the unit of its name (Gamma for vibration_strength).
 double calibrated_quantity(const Scenario& s, const std::string& name);
 
+// Whether v lies in q's range, with a relative slack of 1e-9 so the data's own points do.
+bool in_range(const QuantityRange& q, double v);
+// The range of that quantity; null when the range has none for it.
+const QuantityRange* find_range(const CalibratedRange& r, const std::string& name);
+
 // The box spanned by these scenarios; InputError when there are none.
 CalibratedRange calibrated_range_of(const std::vector<Scenario>& scenarios);
 
 // One line per quantity of the scenario outside the range ("amplitude_mm = 1 is above the
 // calibrated 0.02..0.6"), and for a floor kind the data never had; empty when inside.
-// A relative slack of 1e-9 keeps the data's own points inside.
 std::vector<std::string> outside_calibrated_range(const CalibratedRange& range, const Scenario& s);
 
 }  // namespace vibcon

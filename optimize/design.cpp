@@ -195,17 +195,14 @@ std::vector<std::pair<std::string, double>> design_constraint_values(
     out.push_back({"min_fin_height", 1.0 - h_mm / (c.min_fin_height_particles * d_mm)});
   if (c.resonance_margin_hz > 0.0 && !uses_oblique_model(p))
     out.push_back({"resonance_margin", 1.0 - std::abs(f - c.resonance_hz) / c.resonance_margin_hz});
-  if (p.within) {
-    for (const QuantityRange& q : p.within->ranges) {
-      if (q.name != "vibration_strength") continue;
-      // Gamma at every gravity the design is valued at: the lowest gives the highest Gamma,
-      // the highest the lowest.
-      double g_max = p.base.environment.gravity_m_s2;
-      for (double g : p.robust_gravities_m_s2) g_max = std::max(g_max, g);
-      const double gamma_low = a_m * w * w / g_max;
-      out.push_back({"calibrated_gamma_min", 1.0 - gamma_low / q.lower});
-      out.push_back({"calibrated_gamma_max", gamma / q.upper - 1.0});
-    }
+  if (const QuantityRange* q = p.within ? find_range(*p.within, "vibration_strength") : nullptr) {
+    // Gamma at every gravity the design is valued at: the lowest gives the highest Gamma,
+    // the highest the lowest.
+    double g_max = p.base.environment.gravity_m_s2;
+    for (double g : p.robust_gravities_m_s2) g_max = std::max(g_max, g);
+    const double gamma_low = a_m * w * w / g_max;
+    out.push_back({"calibrated_gamma_min", 1.0 - gamma_low / q->lower});
+    out.push_back({"calibrated_gamma_max", gamma / q->upper - 1.0});
   }
   return out;
 }
@@ -221,7 +218,7 @@ void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range
       if (q.name == "gravity_m_s2")
         values.insert(values.end(), p.robust_gravities_m_s2.begin(), p.robust_gravities_m_s2.end());
       for (double v : values)
-        if (v < q.lower * (1.0 - 1e-9) || v > q.upper * (1.0 + 1e-9))
+        if (!in_range(q, v))
           throw InputError("--within-calibration: " + q.name + " = " + number(v) + " is outside " +
                            where(q) + ", and the optimiser does not move it");
       continue;
@@ -232,7 +229,7 @@ void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range
       if (v.name != q.name) continue;
       listed = true;
       if (v.fixed) {
-        if (*v.fixed < q.lower || *v.fixed > q.upper)
+        if (!in_range(q, *v.fixed))
           throw InputError("--within-calibration: " + v.name + " is fixed at " + number(*v.fixed) +
                            ", outside " + where(q));
         continue;
@@ -246,7 +243,7 @@ void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range
     }
     if (!listed) {
       const double v = calibrated_quantity(p.base, q.name);
-      if (v < q.lower || v > q.upper)
+      if (!in_range(q, v))
         throw InputError("--within-calibration: " + q.name + " = " + number(v) + " is outside " +
                          where(q) + ", and the optimiser does not move it");
     }
