@@ -31,6 +31,7 @@
 #include "core/units.hpp"
 #include "models/cvode_integrator.hpp"
 #include "models/film_flow.hpp"
+#include "models/gentle_throw.hpp"
 #include "models/fin_body.hpp"
 #include "models/single_body.hpp"
 
@@ -75,6 +76,15 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
        50.0, 1.0},
       {"film_span_lift", "1", "fin lift above the onset at which the whole bed is fluidised",
        0.01, 50.0, 1.0},
+      // The gentle faces' throw (models/gentle_throw), off by default like the film.
+      {"gentle_throw", "1", "gentle faces throw the bed above a lift Gamma tan(beta): 0 off, 1 on (whole number)",
+       0.0, 1.0, 0.0, true},
+      {"throw_onset_lift", "1", "gentle-face lift Gamma tan(beta) at which the throw starts", 0.0,
+       50.0, 1.0},
+      {"throw_span_lift", "1", "gentle-face lift above the onset at which the whole bed is thrown",
+       0.01, 50.0, 1.0},
+      {"throw_drift", "1", "backward drift of the thrown bed per unit of A omega tan(beta)", 0.0,
+       10.0, 0.0},
   };
 }
 
@@ -98,6 +108,7 @@ struct Setup {
   double floor_drag = 0.0;  // rate-dependent resistance of the sliding bottom layer [1/s]
   double depth = 0.0;       // bed depth [m], for the film
   FilmFlowLaw film;         // the fluidised film over the chains (off at fluidity 0)
+  GentleThrowLaw gentle;    // the gentle faces' throw over film and chains (off by default)
   RatchetLaw floor;
   bool fin_body = false;  // bottom layer: the fin body on the fin path instead of the ratchet
   BodyContact body{0.0, 0.0};
@@ -465,13 +476,21 @@ Prediction LayeredSimulation::run() {
     pred.period_spread_m_s = window > 1 ? std::sqrt(var / (window - 1)) : 0.0;
     pred.standard_error_m_s = pred.period_spread_m_s / std::sqrt(static_cast<double>(window));
   }
-  // The fluidised film's steady flow on the chains' period means (models/film_flow): it adds a
-  // constant per layer, so the period spread above is the chains' alone.
+  // The fluidised film's steady flow on the chains' period means (models/film_flow) adds a
+  // constant per layer; the gentle faces' throw (models/gentle_throw) then keeps the unthrown
+  // part (1 - phi) of each mean and adds the thrown part's drift. So the period spread above
+  // is the chains' own, times 1 - phi.
   const FilmFlow film = film_flow(s_, k_.depth, vc, k_.film);
-  std::vector<double> film_shift(n_);
-  for (int k = 0; k < n_; ++k) film_shift[k] = film.layer_mean_m_s[k] - vc[k];
-  vc = film.layer_mean_m_s;
-  pred.conveying_velocity_m_s = film.bed_mean_m_s;
+  const GentleThrow thrown = gentle_throw(s_, film.layer_mean_m_s, k_.gentle);
+  pred.period_spread_m_s *= 1.0 - thrown.thrown_fraction;
+  pred.standard_error_m_s *= 1.0 - thrown.thrown_fraction;
+  std::vector<double> mean_shift(n_);
+  for (int k = 0; k < n_; ++k) mean_shift[k] = thrown.layer_mean_m_s[k] - vc[k];
+  vc = thrown.layer_mean_m_s;
+  pred.conveying_velocity_m_s = thrown.bed_mean_m_s;
+  pred.extra["throw_lift"] = thrown.lift;
+  pred.extra["thrown_fraction"] = thrown.thrown_fraction;
+  pred.extra["throw_drift_mm_s"] = thrown.drift_m_s * 1e3;
   pred.extra["film_lift"] = film.lift;
   pred.extra["film_fraction"] = film.fluid_fraction;
   pred.extra["film_viscosity_m2_s"] = film.viscosity_m2_s;
@@ -504,8 +523,8 @@ Prediction LayeredSimulation::run() {
       pred.trajectory.columns.push_back("layer" + std::to_string(k + 1) + "_v_lab_mm_s");
     for (auto& row : rows)
       for (int k = 0; k < n_; ++k) {
-        row[3 + k] += film_shift[k] * 1e3;
-        row[3 + n_ + k] += film_shift[k] * 1e3;
+        row[3 + k] += mean_shift[k] * 1e3;
+        row[3 + n_ + k] += mean_shift[k] * 1e3;
       }
     pred.trajectory.rows = std::move(rows);
   }
@@ -542,6 +561,11 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   setup.body = {p.at("wall_friction_factor") * s.material.friction_pw, 0.0};
   setup.depth = depth;
   setup.film = {p.at("film_fluidity"), p.at("film_onset_lift"), p.at("film_span_lift")};
+  const double gentle = p.at("gentle_throw");
+  if (gentle != 0.0 && gentle != 1.0)
+    throw_bad_field("layered.gentle_throw", gentle, "must be 0 (off) or 1 (on)");
+  setup.gentle = {gentle == 1.0, p.at("throw_onset_lift"), p.at("throw_span_lift"),
+                  p.at("throw_drift")};
   LayeredSimulation sim(s, setup, options);
   Prediction pred = sim.run();
   pred.model = name();

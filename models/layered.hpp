@@ -7,6 +7,8 @@
 // every layer; the trough's normal motion Z(t) modulates every normal load. Each stick/slip
 // switch is a CVODE root: friction is never smoothed. Optionally (fin_body = 1) the bottom layer
 // is the single body on the bare fin path (models/fin_body) instead of the ratchet.
+// Two steady corrections on the chains' period means, both off by default: the fluidised film
+// (models/film_flow) and the gentle faces' throw (models/gentle_throw).
 #pragma once
 #include "models/model.hpp"
 

@@ -1,0 +1,40 @@
+// The gentle faces' throw in the layered model. A bed that follows the fins rises on a gentle
+// face at V tan(beta) while the trough moves at V, so once the face's normal acceleration
+// Gamma tan(beta) (in g) passes an onset the faces launch grains off the bed; the DEM shows
+// that above Gamma ~4 the bed's conveying follows Gamma tan(beta), not the slope. The thrown
+// fraction phi = (Gamma tan(beta) - onset) / span, in [0, 1], is in flight over the fins and
+// not ratcheted; it lands behind where it left, drifting backward at a fixed multiple of the
+// face's launch speed A omega tan(beta). Every layer's period mean v becomes
+// (1 - phi) v - phi * drift * A omega tan(beta). The throw is slow against the drive, so the
+// chains' ODE is left as it is, as with the film.
+#pragma once
+#include <vector>
+
+#include "core/scenario.hpp"
+
+namespace vibcon {
+
+struct GentleThrowLaw {
+  bool enabled = false;    // off: the layered model without the throw
+  double onset_lift = 1.0;  // Gamma tan(beta) at which the gentle faces start throwing
+  double span_lift = 1.0;   // Gamma tan(beta) above the onset at which the whole bed is thrown
+  double drift = 0.0;       // backward drift of the thrown bed per unit of A omega tan(beta)
+};
+
+struct GentleThrow {
+  double lift = 0.0;                 // the gentle faces' lift Gamma tan(beta) (0 on a smooth floor)
+  double thrown_fraction = 0.0;      // phi, in [0, 1]
+  double drift_m_s = 0.0;            // the thrown bed's velocity relative to the trough (<= 0)
+  double bed_mean_m_s = 0.0;         // the bed's mean velocity after the throw
+  std::vector<double> layer_mean_m_s;  // each layer's mean after the throw, bottom first
+};
+
+// Gamma tan(beta); 0 on a smooth floor, which has no gentle face.
+double gentle_lift(const Scenario& s);
+
+// The layers' period means (bottom first) after the gentle faces' throw. Disabled, on a smooth
+// floor or below the onset they are returned as they are.
+GentleThrow gentle_throw(const Scenario& s, const std::vector<double>& layer_m_s,
+                         const GentleThrowLaw& law);
+
+}  // namespace vibcon
