@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/input_error.hpp"
@@ -108,6 +109,22 @@ ParameterSpace make_parameter_space(const Model& model, const std::vector<std::s
   }
   for (FreeSpec& f : space.free) f.logarithmic = f.lower > 0.0 && f.upper / f.lower >= 100.0;
   return space;
+}
+
+std::vector<std::string> fixes_from(const ParameterValues& held, const std::vector<std::string>& free_names,
+                                    const std::vector<std::string>& fixed) {
+  std::vector<std::string> out = fixed;
+  for (const auto& [name, value] : held) {
+    if (std::find(free_names.begin(), free_names.end(), name) != free_names.end()) continue;
+    const bool already = std::any_of(fixed.begin(), fixed.end(), [&, n = name](const std::string& f) {
+      return f.compare(0, n.size() + 1, n + "=") == 0;
+    });
+    if (already) continue;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    out.push_back(name + "=" + text);
+  }
+  return out;
 }
 
 }  // namespace vibcon::calibrate

@@ -36,4 +36,10 @@ ParameterSpace make_parameter_space(const Model& model, const std::vector<std::s
                                     const std::vector<std::string>& bounds,
                                     const std::vector<std::string>& fixed);
 
+// "name=value" holds for every parameter of `held` (a calibration's values) that is neither in
+// free_names nor already held in `fixed`, with the values written exactly: a fit in stages
+// keeps an earlier stage's parameters where they were, and an explicit --fix still wins.
+std::vector<std::string> fixes_from(const ParameterValues& held, const std::vector<std::string>& free_names,
+                                    const std::vector<std::string>& fixed);
+
 }  // namespace vibcon::calibrate

@@ -22,6 +22,7 @@ struct CalibrateOptionsCli {
   std::string model;
   std::vector<std::string> data;
   std::vector<std::string> free, bounds, fix;
+  std::string fix_from;
   std::string output;
   calibrate::ObjectiveSettings objective;
   double velocity_floor_mm_s = 0.1;
@@ -122,6 +123,15 @@ void run(CalibrateOptionsCli& o) {
   if (o.data.empty()) throw InputError("--data: give at least one dataset");
   calibrate::FitProblem p;
   p.model = &model;
+  if (!o.fix_from.empty()) {
+    calibrate::Calibration held;
+    try {
+      held = calibrate::read_calibration(o.fix_from, model);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--fix-from: ") + e.what());
+    }
+    o.fix = calibrate::fixes_from(held.parameters, o.free, o.fix);
+  }
   p.space = calibrate::make_parameter_space(model, o.free, o.bounds, o.fix);
   p.objective = o.objective;
   p.objective.velocity_floor_m_s = units::mm_to_m(o.velocity_floor_mm_s);
@@ -163,6 +173,8 @@ void register_calibrate_command(CLI::App& app) {
   cmd->add_option("--free", o->free, "Parameters to fit (comma list; default every one that is not a whole number)")->delimiter(',');
   cmd->add_option("--bounds", o->bounds, "Narrower range NAME=LOWER:UPPER for a free parameter (repeatable)");
   cmd->add_option("--fix", o->fix, "Hold NAME=VALUE fixed (repeatable)");
+  cmd->add_option("--fix-from", o->fix_from,
+                  "Hold every parameter not in --free at this calibration's value (a fit in stages; --fix wins)");
   cmd->add_option("-o,--output", o->output, "Calibration JSON (default data/calibrations/<model>.json)");
   auto* g = "Objective";
   cmd->add_option("--dem-weight", o->objective.dem_weight, "Weight of DEM points, >= 0")->capture_default_str()->group(g);

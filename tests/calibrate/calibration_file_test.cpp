@@ -69,3 +69,23 @@ TEST_CASE("the calibration file records the fit's range of operating points and 
   bad["calibrated_range"]["quantities"]["fin_pitch_mm"] = {{"lower", 1.0}, {"upper", 2.0}};
   CHECK_THROWS_AS(read_calibration(write_json("unknown", bad).string(), m), InputError);
 }
+
+TEST_CASE("a fit in stages holds an earlier calibration's values exactly, an explicit --fix wins",
+          "[calibrate][calibration-file]") {
+  const Model& m = find_model("layered");
+  ParameterValues earlier = resolve_parameters(m, {});
+  earlier["bulk_friction"] = 0.23657495877861703;  // not representable in few digits
+  earlier["tip_shear_friction"] = 2.601497250254792;
+  earlier["floor_drag_hz"] = 1113.9650853645612;
+  const std::vector<std::string> free = {"floor_drag_hz", "film_fluidity"};
+  const auto fixes = fixes_from(earlier, free, {"tip_shear_friction=3"});
+  const ParameterSpace space = make_parameter_space(m, free, {}, fixes);
+  REQUIRE(space.free.size() == 2);
+  CHECK(space.free[0].name == "floor_drag_hz");  // named free: not held at the earlier value
+  CHECK(space.free[1].name == "film_fluidity");
+  CHECK(space.fixed.at("bulk_friction") == 0.23657495877861703);  // bit for bit
+  CHECK(space.fixed.at("tip_shear_friction") == 3.0);              // the explicit --fix
+  CHECK(space.fixed.at("layers") == 3.0);
+  // Nothing named free: everything is held, which leaves nothing to fit.
+  CHECK_THROWS_AS(make_parameter_space(m, {}, {}, fixes_from(earlier, {}, {})), InputError);
+}

@@ -45,6 +45,10 @@ expect_rejected "every parameter fixed" "no free parameter" \
   calibrate -m single-body -d "$work/good.json" --fix friction_factor=1 --fix restitution=0 -o "$work/out/cal.json"
 expect_rejected "bounds excluding the default" "must hold the default" \
   calibrate -m layered -d "$work/good.json" --free bulk_friction --bounds bulk_friction=1:2 -o "$work/out/cal.json"
+expect_rejected "stages from a calibration of another model" "--fix-from: .*not \"layered\"" \
+  calibrate -m layered -d "$work/good.json" --free bulk_friction --fix-from "$work/wrong-model.json" -o "$work/out/cal.json"
+expect_rejected "stages from a missing calibration" "--fix-from" \
+  calibrate -m layered -d "$work/good.json" --free bulk_friction --fix-from "$work/none.json" -o "$work/out/cal.json"
 expect_rejected "unknown model" "must be one of" \
   calibrate -m no-such -d "$work/good.json" -o "$work/out/cal.json"
 expect_rejected "empty design" "the design is empty" \
