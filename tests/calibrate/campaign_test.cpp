@@ -206,8 +206,10 @@ TEST_CASE("two engines, or two LIGGGHTS versions, never share a cache entry", "[
 TEST_CASE("the embedded engine's cache keys are those of the shipped reference cache", "[calibrate][campaign]") {
   // Adding engines must not orphan data/dem-cache/: every point of the shipped campaigns
   // still finds its finished run there.
-  for (const auto& [file, count] : {std::pair{"data/campaigns/reference.toml", size_t{38}},
-                                    std::pair{"data/campaigns/verification.toml", size_t{40}}}) {
+  for (const auto& [file, count] : {std::pair{"data/campaigns/reference.toml", size_t{26}},
+                                    std::pair{"data/campaigns/reference-fins.toml", size_t{20}},
+                                    std::pair{"data/campaigns/verification.toml", size_t{40}},
+                                    std::pair{"data/campaigns/replicates.toml", size_t{14}}}) {
     const CampaignDesign d = read_campaign(file);
     REQUIRE(d.points.size() == count);
     for (const CampaignPoint& p : d.points) {
