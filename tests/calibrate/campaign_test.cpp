@@ -209,6 +209,7 @@ TEST_CASE("the embedded engine's cache keys are those of the shipped reference c
   for (const auto& [file, count] : {std::pair{"data/campaigns/reference.toml", size_t{26}},
                                     std::pair{"data/campaigns/reference-fins.toml", size_t{20}},
                                     std::pair{"data/campaigns/verification.toml", size_t{40}},
+                                    std::pair{"data/campaigns/verification-late.toml", size_t{10}},
                                     std::pair{"data/campaigns/replicates.toml", size_t{14}}}) {
     const CampaignDesign d = read_campaign(file);
     REQUIRE(d.points.size() == count);
