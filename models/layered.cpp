@@ -31,8 +31,8 @@
 #include "core/units.hpp"
 #include "models/cvode_integrator.hpp"
 #include "models/film_flow.hpp"
-#include "models/gentle_throw.hpp"
 #include "models/fin_body.hpp"
+#include "models/gentle_throw.hpp"
 #include "models/single_body.hpp"
 
 namespace vibcon {
