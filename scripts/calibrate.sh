@@ -13,7 +13,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 vibcon=${1:-build}/cli/vibcon
-for c in reference reference-fins verification; do
+for c in reference reference-fins verification verification-late; do
   "$vibcon" campaign data/campaigns/$c.toml --cache data/dem-cache -o data/datasets/$c-dem.json -q
 done
 mkdir -p data/calibrations
@@ -28,5 +28,6 @@ mkdir -p data/calibrations
   --bounds film_fluidity=0:20 --bounds film_onset_lift=0:4 --bounds film_span_lift=0.1:5 \
   --bounds throw_onset_lift=0:4 --bounds throw_span_lift=0.1:5 --bounds throw_drift=0:1 \
   --starts 4 --global-evaluations 600 --max-periods 100 -o data/calibrations/layered.json
-"$vibcon" verify -d data/datasets/verification-dem.json --gamma-bands 4 --plot data/calibrations/verify-parity \
+"$vibcon" verify -d data/datasets/verification-dem.json -d data/datasets/verification-late-dem.json \
+  --gamma-bands 4 --plot data/calibrations/verify-parity \
   --json data/calibrations/verify.json | tee data/calibrations/verify.txt
