@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "core/input_error.hpp"
@@ -113,17 +112,15 @@ ParameterSpace make_parameter_space(const Model& model, const std::vector<std::s
 
 std::vector<std::string> fixes_from(const ParameterValues& held, const std::vector<std::string>& free_names,
                                     const std::vector<std::string>& fixed) {
-  std::vector<std::string> out = fixed;
-  for (const auto& [name, value] : held) {
-    if (std::find(free_names.begin(), free_names.end(), name) != free_names.end()) continue;
-    const bool already = std::any_of(fixed.begin(), fixed.end(), [&, n = name](const std::string& f) {
-      return f.compare(0, n.size() + 1, n + "=") == 0;
+  auto named = [](const std::vector<std::string>& list, const std::string& name) {
+    return std::any_of(list.begin(), list.end(), [&](const std::string& item) {
+      return item.substr(0, item.find('=')) == name;
     });
-    if (already) continue;
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", value);
-    out.push_back(name + "=" + text);
-  }
+  };
+  std::vector<std::string> out = fixed;
+  for (const auto& [name, value] : held)
+    if (!named(free_names, name) && !named(fixed, name))
+      out.push_back(name + "=" + format_number(value, 17));  // 17 digits: the double back exactly
   return out;
 }
 
