@@ -24,8 +24,8 @@ GentleThrow gentle_throw(const Scenario& s, const std::vector<double>& layer_m_s
   t.lift = gentle_lift(s);
   t.thrown_fraction = std::clamp((t.lift - law.onset_lift) / law.span_lift, 0.0, 1.0);
   if (t.thrown_fraction == 0.0) return t;
-  const double launch_speed = s.drive.amplitude_m() * s.drive.omega() * s.trough.fins.tan_beta();
-  t.drift_m_s = -law.drift * launch_speed;
+  const double flight = t.lift - law.onset_lift;  // > 0 here: the lift above the onset
+  t.drift_m_s = -law.drift * s.drive.amplitude_m() * s.drive.omega() * flight;
   t.bed_mean_m_s = 0.0;
   for (int k = 0; k < n; ++k) {
     t.layer_mean_m_s[k] = (1.0 - t.thrown_fraction) * layer_m_s[k] + t.thrown_fraction * t.drift_m_s;

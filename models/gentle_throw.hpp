@@ -3,10 +3,13 @@
 // Gamma tan(beta) (in g) passes an onset the faces launch grains off the bed; the DEM shows
 // that above Gamma ~4 the bed's conveying follows Gamma tan(beta), not the slope. The thrown
 // fraction phi = (Gamma tan(beta) - onset) / span, in [0, 1], is in flight over the fins and
-// not ratcheted; it lands behind where it left, drifting backward at a fixed multiple of the
-// face's launch speed A omega tan(beta). Every layer's period mean v becomes
-// (1 - phi) v - phi * drift * A omega tan(beta). The throw is slow against the drive, so the
-// chains' ODE is left as it is, as with the film.
+// not ratcheted; it lands behind where it left. Its backward drift is the trough's travel under
+// it while it flies, A omega times its flight time per period, and the flight time grows with
+// the lift above the onset (a harder launch flies longer), so to first order the thrown bed
+// drifts at drift * A omega * (Gamma tan(beta) - onset), and keeps speeding up past full throw
+// as the DEM's fast backward flows do. Every layer's period mean v becomes
+// (1 - phi) v + phi * (that drift). The throw is slow against the drive, so the chains' ODE is
+// left as it is, as with the film.
 #pragma once
 #include <vector>
 
@@ -18,7 +21,7 @@ struct GentleThrowLaw {
   bool enabled = false;    // off: the layered model without the throw
   double onset_lift = 1.0;  // Gamma tan(beta) at which the gentle faces start throwing
   double span_lift = 1.0;   // Gamma tan(beta) above the onset at which the whole bed is thrown
-  double drift = 0.0;       // backward drift of the thrown bed per unit of A omega tan(beta)
+  double drift = 0.0;       // thrown bed's backward drift per unit of A omega and of lift above onset
 };
 
 struct GentleThrow {

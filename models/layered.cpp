@@ -83,8 +83,10 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
        50.0, 1.0},
       {"throw_span_lift", "1", "gentle-face lift above the onset at which the whole bed is thrown",
        0.01, 50.0, 1.0},
-      {"throw_drift", "1", "backward drift of the thrown bed per unit of A omega tan(beta)", 0.0,
-       10.0, 0.0},
+      {"throw_drift", "1",
+       "backward drift of the thrown bed per unit of A omega and of the lift Gamma tan(beta) above "
+       "the onset",
+       0.0, 10.0, 0.0},
   };
 }
 

@@ -1,6 +1,6 @@
 // The layered model's gentle-face throw (models/gentle_throw): its lift, its limits (off, below
-// the onset, a smooth floor), the oracle of a fully thrown bed, the linear blend in between and
-// the model's use of it.
+// the onset, a smooth floor), the oracle of a fully thrown bed (its drift linear in A omega and
+// in the lift above the onset), the linear blend in between and the model's use of it.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -24,9 +24,9 @@ Scenario drive(double amplitude_mm, double frequency_hz, double tan_beta = 0.5) 
 
 const std::vector<double> chains{4e-3, 3e-3, 2e-3};
 
-// A omega tan(beta), by hand.
-double launch_speed(const Scenario& s) {
-  return s.drive.amplitude_m() * 2.0 * units::pi * s.drive.frequency_hz() * s.trough.fins.tan_beta();
+// A omega, by hand.
+double trough_speed(const Scenario& s) {
+  return s.drive.amplitude_m() * 2.0 * units::pi * s.drive.frequency_hz();
 }
 
 }  // namespace
@@ -53,12 +53,13 @@ TEST_CASE("no throw: disabled, below the onset or on a smooth floor the means ar
   unchanged(smooth, GentleThrowLaw{true, 0.0, 1.0, 2.0});
 }
 
-TEST_CASE("a fully thrown bed drifts back at drift * A omega tan(beta), whatever the chains did") {
+TEST_CASE("a fully thrown bed drifts back at drift * A omega * (lift - onset), whatever the chains did") {
   const Scenario s = drive(0.5, 50.0);
-  const GentleThrowLaw law{true, 1.0, 1.0, 0.3};  // lift 2.5 is past onset + span
+  const GentleThrowLaw law{true, 1.0, 1.0, 0.3};  // lift ~2.5 is past onset + span
   const GentleThrow t = gentle_throw(s, chains, law);
   REQUIRE(t.thrown_fraction == 1.0);
-  const double v = -0.3 * launch_speed(s);
+  const double lift = gentle_lift(s);
+  const double v = -0.3 * trough_speed(s) * (lift - 1.0);
   CHECK(t.drift_m_s == Approx(v).epsilon(1e-12));
   CHECK(t.bed_mean_m_s == Approx(v).epsilon(1e-12));
   for (double layer : t.layer_mean_m_s) CHECK(layer == Approx(v).epsilon(1e-12));
@@ -66,6 +67,11 @@ TEST_CASE("a fully thrown bed drifts back at drift * A omega tan(beta), whatever
   const Scenario slower = drive(0.5 * 4.0, 25.0);  // the same Gamma at half the frequency
   REQUIRE(vibration_strength(slower) == Approx(vibration_strength(s)));
   CHECK(gentle_throw(slower, chains, law).bed_mean_m_s == Approx(2.0 * v).epsilon(1e-12));
+  // Past full throw the drift keeps growing with the flight: twice the lift above the onset,
+  // twice the drift.
+  const GentleThrowLaw earlier{true, lift - 2.0 * (lift - 1.0), 0.5, 0.3};
+  REQUIRE(gentle_throw(s, chains, earlier).thrown_fraction == 1.0);
+  CHECK(gentle_throw(s, chains, earlier).bed_mean_m_s == Approx(2.0 * v).epsilon(1e-12));
 }
 
 TEST_CASE("the thrown fraction grows linearly from the onset and blends the two velocities") {
@@ -74,7 +80,7 @@ TEST_CASE("the thrown fraction grows linearly from the onset and blends the two 
   const GentleThrowLaw law{true, lift - 0.25, 1.0, 0.5};
   const GentleThrow t = gentle_throw(s, chains, law);
   CHECK(t.thrown_fraction == Approx(0.25).epsilon(1e-12));
-  const double drift = -0.5 * launch_speed(s);
+  const double drift = -0.5 * trough_speed(s) * 0.25;
   for (int k = 0; k < 3; ++k)
     CHECK(t.layer_mean_m_s[k] == Approx(0.75 * chains[k] + 0.25 * drift).epsilon(1e-12));
   CHECK(t.bed_mean_m_s == Approx(0.75 * 3e-3 + 0.25 * drift).epsilon(1e-12));
@@ -94,7 +100,7 @@ TEST_CASE("layered model with its bed fully thrown predicts the thrown drift") {
   PredictOptions o;
   o.record_trajectory = true;
   const Prediction p = find_model("layered").predict(s, thrown, o);
-  const double v = -0.2 * launch_speed(s);
+  const double v = -0.2 * trough_speed(s) * (gentle_lift(s) - 0.5);
   CHECK(p.conveying_velocity_m_s == Approx(v).epsilon(1e-9));
   CHECK(p.state == FlowState::DownToBottom);
   CHECK(p.extra.at("thrown_fraction") == 1.0);
