@@ -4,6 +4,7 @@ add_library(vibcon_models
   cvode_integrator.cpp
   film_flow.cpp
   fin_body.cpp
+  fin_grip.cpp
   gentle_throw.cpp
   layered.cpp
   oblique.cpp

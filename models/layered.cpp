@@ -32,6 +32,7 @@
 #include "models/cvode_integrator.hpp"
 #include "models/film_flow.hpp"
 #include "models/fin_body.hpp"
+#include "models/fin_grip.hpp"
 #include "models/gentle_throw.hpp"
 #include "models/single_body.hpp"
 
@@ -76,6 +77,10 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
        50.0, 1.0},
       {"film_span_lift", "1", "fin lift above the onset at which the whole bed is fluidised",
        0.01, 50.0, 1.0},
+      // The fins' grip by their height in grains (models/fin_grip), neutral by default.
+      {"fin_grip_exponent", "1",
+       "the chains' conveying scales as (h_F / 4 d)^exponent: taller fins, in grains, carry the bed better",
+       0.0, 5.0, 0.0},
       // The gentle faces' throw (models/gentle_throw), off by default like the film.
       {"gentle_throw", "1", "gentle faces throw the bed above a lift Gamma tan(beta): 0 off, 1 on (whole number)",
        0.0, 1.0, 0.0, true},
@@ -109,6 +114,7 @@ struct Setup {
   double m, K, C, mu_b;
   double floor_drag = 0.0;  // rate-dependent resistance of the sliding bottom layer [1/s]
   double depth = 0.0;       // bed depth [m], for the film
+  double grip = 1.0;        // the fins' grip on the chains' means (models/fin_grip)
   FilmFlowLaw film;         // the fluidised film over the chains (off at fluidity 0)
   GentleThrowLaw gentle;    // the gentle faces' throw over film and chains (off by default)
   RatchetLaw floor;
@@ -478,18 +484,21 @@ Prediction LayeredSimulation::run() {
     pred.period_spread_m_s = window > 1 ? std::sqrt(var / (window - 1)) : 0.0;
     pred.standard_error_m_s = pred.period_spread_m_s / std::sqrt(static_cast<double>(window));
   }
-  // The fluidised film's steady flow on the chains' period means (models/film_flow) adds a
-  // constant per layer; the gentle faces' throw (models/gentle_throw) then keeps the unthrown
-  // part (1 - phi) of each mean and adds the thrown part's drift. So the period spread above
-  // is the chains' own, times 1 - phi.
+  // The fins' grip (models/fin_grip) scales the chains' period means; the fluidised film's
+  // steady flow on them (models/film_flow) adds a constant per layer; the gentle faces' throw
+  // (models/gentle_throw) then keeps the unthrown part (1 - phi) of each mean and adds the
+  // thrown part's drift. So the period spread above is the chains' own, times grip (1 - phi).
+  const std::vector<double> chains = vc;
+  for (double& v : vc) v *= k_.grip;
   const FilmFlow film = film_flow(s_, k_.depth, vc, k_.film);
   const GentleThrow thrown = gentle_throw(s_, film.layer_mean_m_s, k_.gentle);
-  pred.period_spread_m_s *= 1.0 - thrown.thrown_fraction;
-  pred.standard_error_m_s *= 1.0 - thrown.thrown_fraction;
+  pred.period_spread_m_s *= k_.grip * (1.0 - thrown.thrown_fraction);
+  pred.standard_error_m_s *= k_.grip * (1.0 - thrown.thrown_fraction);
   std::vector<double> mean_shift(n_);
-  for (int k = 0; k < n_; ++k) mean_shift[k] = thrown.layer_mean_m_s[k] - vc[k];
+  for (int k = 0; k < n_; ++k) mean_shift[k] = thrown.layer_mean_m_s[k] - chains[k];
   vc = thrown.layer_mean_m_s;
   pred.conveying_velocity_m_s = thrown.bed_mean_m_s;
+  pred.extra["fin_grip"] = k_.grip;
   pred.extra["throw_lift"] = thrown.lift;
   pred.extra["thrown_fraction"] = thrown.thrown_fraction;
   pred.extra["throw_drift_mm_s"] = thrown.drift_m_s * 1e3;
@@ -563,6 +572,7 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   setup.body = {p.at("wall_friction_factor") * s.material.friction_pw, 0.0};
   setup.depth = depth;
   setup.film = {p.at("film_fluidity"), p.at("film_onset_lift"), p.at("film_span_lift")};
+  setup.grip = fin_grip(s, p.at("fin_grip_exponent"));
   const double gentle = p.at("gentle_throw");
   if (gentle != 0.0 && gentle != 1.0)
     throw_bad_field("layered.gentle_throw", gentle, "must be 0 (off) or 1 (on)");

@@ -7,6 +7,7 @@ vibcon_add_test_suite(layered_oblique_tests
   ${CMAKE_CURRENT_LIST_DIR}/layered_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/film_flow_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/gentle_throw_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fin_grip_test.cpp
   LIBS vibcon_models)
 
 # Bad input at the command line: exit code 2 and no output file.
