@@ -4,16 +4,16 @@
 # two stages and every model's verification on the held-out DEM runs.
 # Stage 1 fits the chains, the floor and the film to the 26 runs of data/campaigns/reference.toml
 # (Gamma tan(beta) below 2.5, where the DEM hardly shows the gentle faces' throw, but at three
-# points). Stage 2 holds those chain and floor values and fits the film and the throw to all 46
-# reference runs (with data/campaigns/reference-fins.toml): one search over all ten parameters
-# at once ends at a higher cost, even with three times the effort (README, Calibration and
-# verification).
+# points). Stage 2 holds those chain and floor values and fits the film, the throw and the fins'
+# grip to all 46 reference runs (with data/campaigns/reference-fins.toml): one search over all
+# the parameters at once ends at a higher cost, even with three times the effort (README,
+# Calibration and verification).
 # The DEM replicates (data/campaigns/replicates.toml) are not part of it: bench/dem/replicates.sh.
 # Usage: scripts/calibrate.sh [build-dir]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 vibcon=${1:-build}/cli/vibcon
-for c in reference reference-fins verification verification-late; do
+for c in reference reference-fins verification verification-late verification-blind verification-blind2; do
   "$vibcon" campaign data/campaigns/$c.toml --cache data/dem-cache -o data/datasets/$c-dem.json -q
 done
 mkdir -p data/calibrations
@@ -23,11 +23,12 @@ mkdir -p data/calibrations
   --bounds film_onset_lift=0:4 --bounds film_span_lift=0.1:5 \
   --starts 6 --global-evaluations 1000 --max-periods 100 -o data/calibrations/layered-chains.json
 "$vibcon" calibrate -m layered -d data/datasets/reference-dem.json -d data/datasets/reference-fins-dem.json \
-  --free film_fluidity,film_onset_lift,film_span_lift,throw_onset_lift,throw_span_lift,throw_drift \
+  --free film_fluidity,film_onset_lift,film_span_lift,throw_onset_lift,throw_span_lift,throw_drift,fin_grip_exponent \
   --fix-from data/calibrations/layered-chains.json --fix gentle_throw=1 \
   --bounds film_fluidity=0:20 --bounds film_onset_lift=0:4 --bounds film_span_lift=0.1:5 \
   --bounds throw_onset_lift=0:4 --bounds throw_span_lift=0.1:5 --bounds throw_drift=0:1 \
-  --starts 4 --global-evaluations 600 --max-periods 100 -o data/calibrations/layered.json
+  --bounds fin_grip_exponent=0:3 --starts 4 --global-evaluations 600 --max-periods 100 -o data/calibrations/layered.json
 "$vibcon" verify -d data/datasets/verification-dem.json -d data/datasets/verification-late-dem.json \
+  -d data/datasets/verification-blind-dem.json -d data/datasets/verification-blind2-dem.json \
   --gamma-bands 4 --plot data/calibrations/verify-parity \
   --json data/calibrations/verify.json | tee data/calibrations/verify.txt
