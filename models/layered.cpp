@@ -572,6 +572,11 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   setup.body = {p.at("wall_friction_factor") * s.material.friction_pw, 0.0};
   setup.depth = depth;
   setup.film = {p.at("film_fluidity"), p.at("film_onset_lift"), p.at("film_span_lift")};
+  // The grip stands for the valleys' fill under the ratchet; the fin body already rides the
+  // fins' own profile, height and all.
+  if (setup.fin_body && p.at("fin_grip_exponent") != 0.0)
+    throw_bad_field("layered.fin_grip_exponent", p.at("fin_grip_exponent"),
+                    "must be 0 with fin_body = 1 (the fin body follows the fins' height itself)");
   setup.grip = fin_grip(s, p.at("fin_grip_exponent"));
   const double gentle = p.at("gentle_throw");
   if (gentle != 0.0 && gentle != 1.0)

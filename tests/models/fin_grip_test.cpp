@@ -45,6 +45,14 @@ TEST_CASE("a point-mass bed with a fin grip exponent is an InputError") {
   CHECK_THROWS_AS(find_model("layered").predict(s, {{"fin_grip_exponent", 0.5}}, {}), InputError);
 }
 
+TEST_CASE("a fin grip with the fin body as the bottom layer is an InputError") {
+  // The fin body rides the fins' own profile; a grip on top would count their height twice.
+  const Model& m = find_model("layered");
+  CHECK_THROWS_AS(m.predict(fins_of_height(0.5), {{"fin_body", 1.0}, {"fin_grip_exponent", 0.5}}, {}),
+                  InputError);
+  CHECK_NOTHROW(m.predict(fins_of_height(0.5), {{"fin_body", 1.0}}, {}));
+}
+
 TEST_CASE("layered model: the fin grip scales v_c and every layer by exactly its factor") {
   // Film and throw off (the defaults): the chains depend on the fin angles, not their height,
   // so taller fins change the prediction by the grip alone.
