@@ -191,10 +191,30 @@ Dataset parse_dataset(const nlohmann::json& j, const std::string& origin) {
     }
   }
   if (j.contains("provenance")) d.provenance = j.at("provenance");
+  d.hash = dataset_content_hash(j);
+  return d;
+}
+
+std::string dataset_content_hash(const nlohmann::json& j) {
   nlohmann::json content = j;
   content.erase("provenance");
-  d.hash = text_hash_hex(content.dump());
-  return d;
+  return text_hash_hex(content.dump());
+}
+
+bool dataset_file_holds(const std::string& path, const nlohmann::json& j) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  // Anything unreadable or not JSON is simply replaced.
+  const nlohmann::json old = nlohmann::json::parse(read_text_file(path), nullptr, false);
+  if (old.is_discarded() || !old.is_object()) return false;
+  // Everything but the stamp of when, from which commit and by which command line it was made:
+  // the campaign, the cache, the DEM settings and the engine must match too.
+  auto unstamped = [](nlohmann::json d) {
+    if (d.contains("provenance") && d["provenance"].is_object())
+      for (const char* stamp : {"created_utc", "commit", "command"}) d["provenance"].erase(stamp);
+    return d;
+  };
+  return unstamped(old) == unstamped(j);
 }
 
 Dataset read_dataset(const std::string& path) {

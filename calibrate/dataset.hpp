@@ -67,6 +67,15 @@ Dataset parse_dataset(const nlohmann::json& j, const std::string& origin);
 // The JSON of a dataset, readable back by parse_dataset; base scenario embedded as TOML text.
 nlohmann::json dataset_to_json(const Dataset& d);
 
+// The hash of a dataset's JSON without its provenance: the same runs give the same hash
+// whenever and wherever the dataset is made (Dataset::hash, recorded by a calibration).
+std::string dataset_content_hash(const nlohmann::json& j);
+
+// Whether the file at path is the dataset j but for the stamp of its making (the provenance's
+// created_utc, commit and command), so that remaking a dataset from the same runs can leave
+// the file, and that stamp, as it is.
+bool dataset_file_holds(const std::string& path, const nlohmann::json& j);
+
 // The DEM engine behind a campaign's dataset, as the campaign recorded it in the provenance:
 // "liggghts LIGGGHTS-PUBLIC 3.8.0", "embedded 0.1.0"; "embedded" for a campaign's dataset that
 // does not say (written before there was a second engine); "" for any other dataset (the

@@ -71,11 +71,16 @@ void run(const CampaignOptionsCli& o) {
   };
   const auto out = calibrate::run_campaign(design, cs, engine);
   progress.finish();
-  write_file_atomically(o.output, calibrate::dataset_to_json(out.dataset).dump(2) + "\n");
+  // A dataset remade from the same runs keeps its file: a new timestamp and commit in the
+  // provenance alone would show as a change to data under version control.
+  const nlohmann::json dataset = calibrate::dataset_to_json(out.dataset);
+  const bool unchanged = calibrate::dataset_file_holds(o.output, dataset);
+  if (!unchanged) write_file_atomically(o.output, dataset.dump(2) + "\n");
   if (o.quiet) return;
-  std::printf("vibcon campaign: %zu runs, %zu measured, %zu failed, %zu not run yet; dataset %s\n", out.runs.size(),
+  std::printf("vibcon campaign: %zu runs, %zu measured, %zu failed, %zu not run yet; dataset %s%s\n", out.runs.size(),
               out.dataset.points.size(), out.dataset.failed.size(),
-              out.runs.size() - out.dataset.points.size() - out.dataset.failed.size(), o.output.c_str());
+              out.runs.size() - out.dataset.points.size() - out.dataset.failed.size(), o.output.c_str(),
+              unchanged ? " (unchanged: the same runs as the file already held)" : "");
   for (const auto& f : out.dataset.failed) std::printf("  failed %s: %s\n", f.id.c_str(), f.message.c_str());
 }
 

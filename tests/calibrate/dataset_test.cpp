@@ -1,12 +1,15 @@
 // Datasets: the shipped paper facts read and say what the paper says; missing or bad fields
 // are refused with the field named; a dataset survives writing and reading back; its DEM engine
-// is read from its provenance.
+// is read from its provenance; a file holding the same dataset is known whatever its making stamp.
 #include <catch2/catch.hpp>
+
+#include <filesystem>
 
 #include "calibrate/dataset.hpp"
 #include "core/data_paths.hpp"
 #include "core/input_error.hpp"
 #include "core/scenario_io.hpp"
+#include "core/text_file.hpp"
 
 using namespace vibcon;
 using namespace vibcon::calibrate;
@@ -82,4 +85,27 @@ TEST_CASE("the DEM engine of a dataset comes from its provenance", "[calibrate][
   CHECK(dataset_dem_engine(read_dataset(data_file("datasets/reference-dem.json").string())) == "embedded 0.1.0");
   j["provenance"] = {{"campaign", "c.toml"}, {"engine", "liggghts"}, {"engine_version", "LIGGGHTS-PUBLIC 3.8.0"}};
   CHECK(dataset_dem_engine(parse_dataset(j, "mem")) == "liggghts LIGGGHTS-PUBLIC 3.8.0");
+}
+
+TEST_CASE("a dataset file holds the same dataset whatever its making stamp, and not another", "[calibrate][dataset]") {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "vibcon-dataset-holds.json";
+  std::filesystem::remove(path);
+  nlohmann::json j = minimal();
+  j["provenance"] = {{"created_utc", "2026-01-01T00:00:00Z"}, {"commit", "aaaa"}};
+  CHECK_FALSE(dataset_file_holds(path.string(), j));  // no file yet
+  write_file_atomically(path, j.dump(2));
+  nlohmann::json remade = j;
+  remade["provenance"] = {{"created_utc", "2026-06-01T00:00:00Z"}, {"commit", "bbbb"}};
+  CHECK(dataset_file_holds(path.string(), remade));
+  CHECK(dataset_content_hash(remade) == parse_dataset(j, "mem").hash);
+  nlohmann::json other = remade;
+  other["points"][0]["v_c_mm_s"] = 5.5;
+  CHECK_FALSE(dataset_file_holds(path.string(), other));
+  // Other DEM settings in the provenance are another dataset, even with the same points.
+  nlohmann::json resettled = remade;
+  resettled["provenance"]["dem_settings"] = {{"periodic", true}};
+  CHECK_FALSE(dataset_file_holds(path.string(), resettled));
+  write_file_atomically(path, "not json");
+  CHECK_FALSE(dataset_file_holds(path.string(), j));
+  std::filesystem::remove(path);
 }

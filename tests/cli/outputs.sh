@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The happy path end to end: predict prints a table and JSON with provenance; a 1-D and a 2-D
-# sweep write CSV, PNG and SVG; the same sweep twice gives the same numbers; --version names
-# the commit. Usage: outputs.sh <vibcon executable>
+# sweep write CSV, PNG and SVG; the same sweep twice gives the same numbers; a campaign's
+# dataset remade from the same runs is left as it was; --version names the commit.
+# Usage: outputs.sh <vibcon executable>
 set -eu
 vibcon=$1
 work=$(mktemp -d)
@@ -26,6 +27,15 @@ done
 "$vibcon" predict --amplitude-mm 0.9 --frequency-hz 50 --trajectory traj.csv >/dev/null
 head -1 traj.csv | grep -q '^# ' || fail "trajectory provenance"
 grep -q '^time_s,' traj.csv || fail "trajectory header"
+
+# A dataset remade from the same runs keeps its file, provenance stamp and all.
+printf 'name = "one"\n[dem]\nduration_s = 0.1\n[[group]]\nname = "a"\npoints = [{amplitude_mm = 0.4}]\n' > one.toml
+"$vibcon" campaign one.toml --cache cache -o d.json --cached-only -q
+cp d.json d0.json
+sleep 1  # the stamp has whole seconds
+"$vibcon" campaign one.toml --cache cache -o d.json --cached-only | grep -q "(unchanged" \
+  || fail "campaign remade from the same runs: not reported unchanged"
+cmp -s d.json d0.json || fail "campaign remade from the same runs rewrote its dataset"
 
 "$vibcon" sweep --preset table1-no1 -o a.csv -q >/dev/null
 "$vibcon" sweep -m layered --amplitudes-mm 0.4,1.0 --no-plot -o range.csv -q | grep -q "1 of 2 points inside" \
