@@ -9,6 +9,7 @@
 #include "core/text_hash.hpp"
 #include "core/data_paths.hpp"
 #include "core/input_error.hpp"
+#include "core/provenance.hpp"
 #include "core/scenario_io.hpp"
 #include "core/text_file.hpp"
 #include "core/units.hpp"
@@ -207,11 +208,10 @@ bool dataset_file_holds(const std::string& path, const nlohmann::json& j) {
   // Anything unreadable or not JSON is simply replaced.
   const nlohmann::json old = nlohmann::json::parse(read_text_file(path), nullptr, false);
   if (old.is_discarded() || !old.is_object()) return false;
-  // Everything but the stamp of when, from which commit and by which command line it was made:
-  // the campaign, the cache, the DEM settings and the engine must match too.
+  // Everything but the making stamp: the campaign, the cache, the DEM settings and the engine
+  // in the provenance must match too.
   auto unstamped = [](nlohmann::json d) {
-    if (d.contains("provenance") && d["provenance"].is_object())
-      for (const char* stamp : {"created_utc", "commit", "command"}) d["provenance"].erase(stamp);
+    if (d.contains("provenance")) d["provenance"] = without_making_stamp(d["provenance"]);
     return d;
   };
   return unstamped(old) == unstamped(j);

@@ -52,4 +52,10 @@ nlohmann::json provenance(const Scenario& s, std::uint64_t seed) {
           {"command", command_line()}};
 }
 
+nlohmann::json without_making_stamp(nlohmann::json provenance) {
+  if (provenance.is_object())
+    for (const char* stamp : {"commit", "created_utc", "command"}) provenance.erase(stamp);
+  return provenance;
+}
+
 }  // namespace vibcon

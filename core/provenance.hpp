@@ -19,6 +19,11 @@ const std::string& command_line();
 // {"tool", "version", "commit", "scenario", "scenario_hash", "seed", "created_utc", "command"}.
 nlohmann::json provenance(const Scenario& s, std::uint64_t seed);
 
+// A provenance object without its making stamp: "commit", "created_utc" and "command" (from
+// which build, when and by which command line a file was made), to tell whether two files hold
+// the same result. Anything that is not an object is returned as it is.
+nlohmann::json without_making_stamp(nlohmann::json provenance);
+
 // Current UTC time, ISO 8601.
 std::string utc_timestamp();
 
