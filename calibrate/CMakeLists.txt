@@ -3,9 +3,11 @@ add_library(vibcon_calibrate
   calibration_file.cpp
   campaign.cpp
   campaign_design.cpp
-  dem_engine.cpp
   dataset.cpp
+  dem_correction.cpp
+  dem_engine.cpp
   fit.cpp
+  gaussian_process.cpp
   objective.cpp
   parameter_space.cpp
   point_overrides.cpp

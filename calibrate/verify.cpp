@@ -31,6 +31,34 @@ double median(std::vector<double> v) {
 }
 }  // namespace
 
+VerifyRow judge_point(const std::string& id, double gamma, double dem_m_s, double dem_spread_m_s,
+                      double dem_standard_error_m_s, double model_m_s, FlowState dem_state) {
+  VerifyRow r;
+  r.id = id;
+  r.gamma = gamma;
+  r.dem_m_s = dem_m_s;
+  r.dem_spread_m_s = dem_spread_m_s;
+  r.dem_standard_error_m_s = dem_standard_error_m_s;
+  r.model_m_s = model_m_s;
+  r.error_m_s = model_m_s - dem_m_s;
+  r.within_goal = within_goal(model_m_s, dem_m_s);
+  r.within_noise = std::abs(r.error_m_s) <= 2.0 * dem_standard_error_m_s;
+  r.dem_state = dem_state;
+  r.model_state = classify_flow(model_m_s);
+  r.state_ok = r.dem_state == r.model_state;
+  r.dem_time_s = 0.0;
+  r.model_time_s = 0.0;
+  return r;
+}
+
+namespace {
+VerifyRow judge_data_point(const DataPoint& p, double model_m_s) {
+  return judge_point(p.id, vibration_strength(p.scenario), *p.velocity_m_s, p.velocity_spread_m_s,
+                     mean_sigma(p.velocity_spread_m_s, p.periods), model_m_s,
+                     p.allowed_states.empty() ? classify_flow(*p.velocity_m_s) : p.allowed_states.front());
+}
+}  // namespace
+
 VerifySummary verify_model(const Model& model, const ParameterValues& params, const std::string& calibration,
                            const std::vector<DataPoint>& points, const PredictOptions& options) {
   std::vector<VerifyRow> rows;
@@ -38,24 +66,46 @@ VerifySummary verify_model(const Model& model, const ParameterValues& params, co
     const auto t0 = std::chrono::steady_clock::now();
     const Prediction pred = model.predict(p.scenario, params, options);
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    VerifyRow r;
-    r.id = p.id;
-    r.gamma = vibration_strength(p.scenario);
-    r.dem_m_s = *p.velocity_m_s;
-    r.dem_spread_m_s = p.velocity_spread_m_s;
-    r.dem_standard_error_m_s = mean_sigma(p.velocity_spread_m_s, p.periods);
-    r.model_m_s = pred.conveying_velocity_m_s;
-    r.error_m_s = r.model_m_s - r.dem_m_s;
-    r.within_goal = within_goal(r.model_m_s, r.dem_m_s);
-    r.within_noise = std::abs(r.error_m_s) <= 2.0 * r.dem_standard_error_m_s;
-    r.dem_state = p.allowed_states.empty() ? classify_flow(r.dem_m_s) : p.allowed_states.front();
-    r.model_state = classify_flow(r.model_m_s);
-    r.state_ok = r.dem_state == r.model_state;
+    VerifyRow r = judge_data_point(p, pred.conveying_velocity_m_s);
     r.dem_time_s = p.dem_wall_time_s;
     r.model_time_s = t;
     rows.push_back(r);
   }
   return summarize_rows(model.name(), calibration, std::move(rows));
+}
+
+VerifySummary verify_corrected(const Model& model, const DemCorrection& correction, const std::string& label,
+                               const std::vector<DataPoint>& points, const std::vector<std::string>& datasets,
+                               const PredictOptions& options) {
+  if (datasets.size() != points.size()) throw InputError("verify: one dataset name per point is needed");
+  std::vector<VerifyRow> rows;
+  std::vector<std::string> left_out;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const DataPoint& p = points[i];
+    const bool trained = std::any_of(correction.training.begin(), correction.training.end(), [&](const CorrectionPoint& c) {
+      return c.id == p.id && c.dataset == datasets[i];
+    });
+    if (trained) {
+      left_out.push_back(p.id + ": trained the correction");
+      continue;
+    }
+    const auto outside = outside_calibrated_range(correction.range, p.scenario);
+    if (!outside.empty()) {
+      left_out.push_back(p.id + ": outside the correction's box (" + outside.front() + ")");
+      continue;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const Prediction pred = model.predict(p.scenario, correction.model_parameters, options);
+    const CorrectedVelocity v = corrected_velocity(correction, p.scenario, pred.conveying_velocity_m_s);
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    VerifyRow r = judge_data_point(p, v.v_c_m_s);
+    r.dem_time_s = p.dem_wall_time_s;
+    r.model_time_s = t;
+    rows.push_back(r);
+  }
+  VerifySummary s = summarize_rows(model.name() + "+dem-correction", label, std::move(rows));
+  s.left_out = std::move(left_out);
+  return s;
 }
 
 VerifySummary summarize_rows(const std::string& model, const std::string& calibration, std::vector<VerifyRow> rows) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "calibrate/dataset.hpp"
+#include "calibrate/dem_correction.hpp"
 #include "models/model.hpp"
 
 namespace vibcon::calibrate {
@@ -31,6 +32,7 @@ struct VerifySummary {
   std::string model;
   std::string calibration;  // file used, or "defaults"
   std::vector<VerifyRow> rows;
+  std::vector<std::string> left_out;  // "id: why" for points a DEM correction could not judge
   double median_abs_error_m_s = 0.0, worst_abs_error_m_s = 0.0;
   double within_goal_rate = 0.0, within_noise_rate = 0.0, state_agreement_rate = 0.0;
   double median_model_time_s = 0.0, median_time_ratio = 0.0;  // DEM / model
@@ -39,11 +41,24 @@ struct VerifySummary {
 // |error| <= max(0.2 |v_DEM|, 0.5 mm/s): the goal of issue-level verification.
 bool within_goal(double model_m_s, double dem_m_s);
 
+// One row's judgement: error, goal, noise band and states (the DEM's given state, or its
+// v_c's). Times are left 0.
+VerifyRow judge_point(const std::string& id, double gamma, double dem_m_s, double dem_spread_m_s,
+                      double dem_standard_error_m_s, double model_m_s, FlowState dem_state);
+
 // Points with a DEM velocity, in dataset order: role verify (or every one when `all`).
 std::vector<DataPoint> held_out_points(const Dataset& d, bool all);
 
 VerifySummary verify_model(const Model& model, const ParameterValues& params, const std::string& calibration,
                            const std::vector<DataPoint>& points, const PredictOptions& options);
+
+// A model with its DEM correction against the points the correction was not trained on (by
+// dataset name and point id; datasets gives each point's) and that lie in its box; the others
+// are listed in left_out. The model runs with the correction's parameters; the time is the
+// model's and the correction's together.
+VerifySummary verify_corrected(const Model& model, const DemCorrection& correction, const std::string& label,
+                               const std::vector<DataPoint>& points, const std::vector<std::string>& datasets,
+                               const PredictOptions& options);
 
 // The summary statistics of these rows (NaN rates and medians for none).
 VerifySummary summarize_rows(const std::string& model, const std::string& calibration, std::vector<VerifyRow> rows);

@@ -3,6 +3,7 @@ add_executable(vibcon
   calibrate_command.cpp
   campaign_command.cpp
   compare_command.cpp
+  correct_command.cpp
   dem_command.cpp
   dem_liggghts.cpp
   main.cpp

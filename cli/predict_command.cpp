@@ -1,14 +1,17 @@
-// `vibcon predict`: one operating point through one reduced model; a table for people,
-// --json for scripts, --trajectory for the time series.
+// `vibcon predict`: one operating point through one reduced model (and, on request, its DEM
+// correction); a table for people, --json for scripts, --trajectory for the time series.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
+#include "calibrate/dem_correction.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
 #include "cli/result_output.hpp"
 #include "cli/scenario_options.hpp"
+#include "core/input_error.hpp"
 #include "core/provenance.hpp"
 #include "core/scenario_io.hpp"
 #include "core/text_file.hpp"
@@ -25,7 +28,30 @@ struct PredictOptionsCli {
   std::string trajectory_csv;
   double tolerance = 1e-8;
   int max_periods = 400;
+  std::string dem_correction;  // file, "shipped", or empty for none
 };
+
+// The DEM correction asked for; it fixes the model's parameters to those it was trained with,
+// so --param and --calibration cannot go with it.
+std::optional<calibrate::DemCorrection> chosen_correction(const PredictOptionsCli& o, const Model& model) {
+  if (o.dem_correction.empty()) return std::nullopt;
+  if (!o.model.params.empty() || !o.model.calibration.empty())
+    throw InputError("--dem-correction: runs the model with the parameters it was trained with; leave out --param and --calibration");
+  const std::string path =
+      o.dem_correction == "shipped" ? calibrate::shipped_dem_correction_path(model.name()) : o.dem_correction;
+  try {
+    return calibrate::read_dem_correction(path, model);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--dem-correction: ") + e.what());
+  }
+}
+
+void print_correction(const calibrate::CorrectedVelocity& v, const std::string& file) {
+  std::printf("  DEM-corrected v_c %+.4f mm/s +- %.4f (the correction's standard deviation), state %d (%s)\n",
+              units::m_to_mm(v.v_c_m_s), units::m_to_mm(v.standard_deviation_m_s), state_number(v.state),
+              state_description(v.state).c_str());
+  std::printf("  correction %s\n", file.c_str());
+}
 
 void print_table(const Scenario& s, const Prediction& p, double wall_ms, const std::string& calibration,
                  const std::string& range_line) {
@@ -70,7 +96,15 @@ void run(const PredictOptionsCli& o) {
   if (!o.trajectory_csv.empty()) require_writable_output("--trajectory", o.trajectory_csv);
   const Scenario s = build_scenario(o.scenario);
   const Model& model = chosen_model(o.model);
-  const ModelChoice choice = chosen_parameters(o.model, model);
+  const std::optional<calibrate::DemCorrection> correction = chosen_correction(o, model);
+  ModelChoice choice;
+  if (correction) {
+    choice.parameters = correction->model_parameters;
+    choice.calibration = correction->model_calibration + " (as the DEM correction was trained)";
+    choice.range = correction->range;
+  } else {
+    choice = chosen_parameters(o.model, model);
+  }
   const ParameterValues& params = choice.parameters;
   PredictOptions po;
   po.relative_tolerance = o.tolerance;
@@ -80,6 +114,9 @@ void run(const PredictOptionsCli& o) {
   const Prediction p = model.predict(s, params, po);
   const double wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // Outside its box the correction refuses, before any output.
+  std::optional<calibrate::CorrectedVelocity> corrected;
+  if (correction) corrected = calibrate::corrected_velocity(*correction, s, p.conveying_velocity_m_s);
   if (!o.trajectory_csv.empty()) write_series_csv(o.trajectory_csv, p.trajectory, s);
   const std::string& calibration = choice.calibration;
   const std::optional<CalibratedRange>& range = choice.range;
@@ -89,11 +126,16 @@ void run(const PredictOptionsCli& o) {
     j["parameters"] = params;
     j["calibration"] = calibration;
     j["calibrated_range"] = calibrated_range_report(range, s);
+    if (corrected)
+      j["dem_correction"] = {{"file", o.dem_correction}, {"v_c_mm_s", units::m_to_mm(corrected->v_c_m_s)},
+                             {"standard_deviation_mm_s", units::m_to_mm(corrected->standard_deviation_m_s)},
+                             {"state", state_number(corrected->state)}};
     j["scenario"] = scenario_to_json(s);
     j["provenance"] = provenance(s, 0);
     std::cout << j.dump(2) << "\n";
   } else {
     print_table(s, p, wall_ms, calibration, calibrated_range_line(range, s, calibration));
+    if (corrected) print_correction(*corrected, o.dem_correction);
   }
 }
 
@@ -107,6 +149,8 @@ void register_predict_command(CLI::App& app) {
   cmd->add_flag("--json", opts->json, "Print the result as JSON (with provenance)");
   cmd->add_option("--trajectory", opts->trajectory_csv,
                   "Write the last periods of the trajectory to this CSV file");
+  cmd->add_option("--dem-correction", opts->dem_correction,
+                  "Also give the DEM-corrected v_c from this correction file (vibcon correct), or 'shipped'");
   cmd->add_option("--tolerance", opts->tolerance, "CVODE relative tolerance, in (0, 1e-3]")
       ->capture_default_str()->check(CLI::Range(1e-14, 1e-3));
   cmd->add_option("--max-periods", opts->max_periods,

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "calibrate/calibration_file.hpp"
+#include "calibrate/dem_correction.hpp"
 #include "calibrate/verify.hpp"
 #include "cli/commands.hpp"
 #include "cli/gnuplot.hpp"
@@ -25,19 +28,32 @@ struct VerifyOptionsCli {
   std::vector<std::string> data;
   std::vector<std::string> models;
   std::vector<std::string> calibrations;  // MODEL=FILE
+  std::vector<std::string> corrections;   // MODEL=FILE
+  bool no_corrections = false;
   std::string plot_prefix;
   std::string json_path;
   bool all = false;
   std::vector<double> gamma_bands;  // band edges of the per-Gamma summaries
 };
 
-std::string calibration_for(const VerifyOptionsCli& o, const std::string& model) {
-  for (const auto& item : o.calibrations) {
+std::string file_for(const std::vector<std::string>& items, const std::string& option, const std::string& model) {
+  for (const auto& item : items) {
     const auto eq = item.find('=');
-    if (eq == std::string::npos) throw InputError("--calibration " + item + ": expected MODEL=FILE");
+    if (eq == std::string::npos) throw InputError(option + " " + item + ": expected MODEL=FILE");
     if (item.substr(0, eq) == model) return item.substr(eq + 1);
   }
   return "";
+}
+
+// The DEM correction to verify with the model: the one given, else the shipped one, if any.
+std::optional<std::pair<calibrate::DemCorrection, std::string>> correction_for(const VerifyOptionsCli& o, const Model& m) {
+  if (o.no_corrections) return std::nullopt;
+  const std::string given = file_for(o.corrections, "--dem-correction", m.name());
+  if (!given.empty()) return std::make_pair(calibrate::read_dem_correction(given, m), given);
+  const std::string shipped = calibrate::shipped_dem_correction_path(m.name());
+  std::error_code ec;
+  if (!std::filesystem::exists(shipped, ec)) return std::nullopt;
+  return std::make_pair(calibrate::read_dem_correction(shipped, m), "shipped calibrations/" + m.name() + "-dem-correction.json");
 }
 
 void print_stats(const char* label, const calibrate::VerifySummary& s) {
@@ -89,18 +105,22 @@ void run(const VerifyOptionsCli& o) {
   std::vector<const Model*> models;
   for (const auto& name : o.models.empty() ? model_names() : o.models) models.push_back(&find_model(name));
   std::vector<calibrate::DataPoint> points;
+  std::vector<std::string> point_datasets;  // each point's dataset name
   nlohmann::json datasets = nlohmann::json::array();
   for (const auto& path : o.data) {
     const calibrate::Dataset d = calibrate::read_dataset(path);
     datasets.push_back({{"path", path}, {"dem_engine", calibrate::dataset_dem_engine(d)}});
-    for (auto& p : calibrate::held_out_points(d, o.all)) points.push_back(std::move(p));
+    for (auto& p : calibrate::held_out_points(d, o.all)) {
+      points.push_back(std::move(p));
+      point_datasets.push_back(d.name);
+    }
   }
   if (points.empty())
     throw InputError("--data: no held-out DEM point with a v_c (role \"verify\"); --all verifies on every DEM point");
   // Every calibration is read before any work or output.
   std::vector<std::pair<ParameterValues, std::string>> params;
   for (const Model* m : models) {
-    const std::string file = calibration_for(o, m->name());
+    const std::string file = file_for(o.calibrations, "--calibration", m->name());
     if (!file.empty()) {
       const auto c = calibrate::read_calibration(file, *m);
       params.push_back({c.parameters, c.label});
@@ -110,6 +130,9 @@ void run(const VerifyOptionsCli& o) {
       params.push_back({resolve_parameters(*m, {}), "model defaults, no shipped calibration"});
     }
   }
+  std::vector<std::pair<const Model*, std::pair<calibrate::DemCorrection, std::string>>> corrections;
+  for (const Model* m : models)
+    if (auto c = correction_for(o, *m)) corrections.push_back({m, std::move(*c)});
   if (!o.plot_prefix.empty()) {
     require_gnuplot();
     require_writable_output("--plot", o.plot_prefix + ".png");
@@ -128,6 +151,21 @@ void run(const VerifyOptionsCli& o) {
                                           : calibrate::by_gamma(summaries.back(), o.gamma_bands));
     print_summary(summaries.back(), bands.back());
   }
+  for (const auto& [m, c] : corrections) {
+    calibrate::VerifySummary s = calibrate::verify_corrected(*m, c.first, c.second, points, point_datasets, PredictOptions{});
+    const size_t trained = static_cast<size_t>(std::count_if(s.left_out.begin(), s.left_out.end(), [](const std::string& l) {
+      return l.find(": trained the correction") != std::string::npos;
+    }));
+    if (s.rows.empty()) {
+      std::printf("\n%s: no point to judge it on (%zu trained it, %zu outside its box)\n", s.model.c_str(), trained,
+                  s.left_out.size() - trained);
+      continue;
+    }
+    bands.push_back(o.gamma_bands.empty() ? std::vector<calibrate::GammaBand>{} : calibrate::by_gamma(s, o.gamma_bands));
+    print_summary(s, bands.back());
+    std::printf("  left out: %zu points that trained the correction, %zu outside its box\n", trained, s.left_out.size() - trained);
+    summaries.push_back(std::move(s));
+  }
   if (!o.json_path.empty()) {
     nlohmann::json j = {{"points", points.size()}, {"datasets", datasets}, {"models", nlohmann::json::array()}};
     for (size_t k = 0; k < summaries.size(); ++k) {
@@ -143,6 +181,7 @@ void run(const VerifyOptionsCli& o) {
       m["model"] = s.model;
       m["calibration"] = s.calibration;
       m["rows"] = rows;
+      if (!s.left_out.empty()) m["left_out"] = s.left_out;
       nlohmann::json jb = nlohmann::json::array();
       for (const auto& b : bands[k]) {
         nlohmann::json e = stats_json(b.summary);
@@ -193,6 +232,9 @@ void register_verify_command(CLI::App& app) {
   cmd->add_option("--calibration", o->calibrations, "MODEL=FILE: this calibration instead of the shipped one (repeatable)");
   cmd->add_option("--plot", o->plot_prefix, "Parity plot: writes PREFIX.png and PREFIX.svg");
   cmd->add_option("--json", o->json_path, "Write the tables and summaries as JSON");
+  cmd->add_option("--dem-correction", o->corrections,
+                  "MODEL=FILE: verify this DEM correction (vibcon correct) instead of the shipped one (repeatable)");
+  cmd->add_flag("--no-dem-correction", o->no_corrections, "Verify no DEM correction, not even a shipped one");
   cmd->add_flag("--all", o->all, "Verify on every DEM point, not only the held-out ones");
   cmd->add_option("--gamma-bands", o->gamma_bands,
                   "Also summarise by bands of Gamma with these edges (comma list, e.g. 4 or 3,4.5)")
