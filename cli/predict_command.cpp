@@ -135,7 +135,10 @@ void run(const PredictOptionsCli& o) {
     std::cout << j.dump(2) << "\n";
   } else {
     print_table(s, p, wall_ms, calibration, calibrated_range_line(range, s, calibration));
-    if (corrected) print_correction(*corrected, o.dem_correction);
+    if (corrected)
+      print_correction(*corrected, o.dem_correction == "shipped"
+                                       ? "shipped calibrations/" + model.name() + "-dem-correction.json"
+                                       : o.dem_correction);
   }
 }
 

@@ -2,7 +2,9 @@ vibcon_add_test_suite(calibrate_tests
   calibration_file_test.cpp
   campaign_test.cpp
   dataset_test.cpp
+  dem_correction_test.cpp
   fit_test.cpp
+  gaussian_process_test.cpp
   objective_test.cpp
   verify_test.cpp
   LIBS vibcon_calibrate)

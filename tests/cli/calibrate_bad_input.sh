@@ -71,6 +71,16 @@ expect_rejected "Gamma bands out of order" "--gamma-bands: edges must be finite,
   verify -d "$work/good.json" --all -m layered --gamma-bands 4,3 --json "$work/out/v.json"
 expect_rejected "a Gamma band edge of zero" "--gamma-bands" \
   verify -d "$work/good.json" --all -m layered --gamma-bands 0 --json "$work/out/v.json"
+expect_rejected "a DEM correction from one point" "at least 10 are needed" \
+  correct -m layered -d "$work/good.json" -o "$work/out/c.json"
+expect_rejected "a calibration given as a DEM correction" "format: must be \"vibcon-dem-correction\"" \
+  verify -d "$work/good.json" --all -m layered --dem-correction "layered=$work/wrong-model.json" --json "$work/out/v.json"
+expect_rejected "a DEM correction with other parameters" "--dem-correction: runs the model with the parameters it was trained with" \
+  predict -m layered --dem-correction shipped --param bulk_friction=1 --json
+expect_rejected "a DEM correction outside its box" "answers only inside the box of its training points: amplitude_mm = 1.5" \
+  predict -m layered --dem-correction shipped --amplitude-mm 1.5 --trajectory "$work/out/t.csv"
+expect_rejected "a DEM correction on the Moon" "gravity_m_s2 = 1.62" \
+  predict -m layered --dem-correction shipped --planet moon --json
 
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

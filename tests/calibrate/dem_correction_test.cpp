@@ -1,0 +1,160 @@
+// The DEM correction on synthetic data with a known answer: it learns a map from the model's
+// v_c to the DEM's that the model does not have, answers only inside its training box, reads
+// back what it wrote, cross-validates each dataset with a correction trained on the others
+// alone, and verify judges it only on points it was not trained on.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "calibrate/dem_correction.hpp"
+#include "calibrate/point_overrides.hpp"
+#include "calibrate/verify.hpp"
+#include "core/environment.hpp"
+#include "core/input_error.hpp"
+#include "core/units.hpp"
+#include "calibrate_test_support.hpp"
+
+using namespace vibcon;
+using namespace vibcon::calibrate;
+
+namespace {
+
+// A stand-in for a model's v_c, smooth in the drive and the slope [m/s].
+double fake_model_m_s(const Scenario& s) {
+  const double a = units::m_to_mm(s.drive.amplitude_m()), f = s.drive.frequency_hz(), th = units::rad_to_deg(s.trough.incline_rad);
+  return units::mm_to_m(12.0 * (a - 0.2) * std::sin(f / 20.0) - 0.8 * (th - 5.0));
+}
+// The "DEM": half the model plus 1 mm/s, which no model parameter gives.
+double fake_dem_m_s(const Scenario& s) { return 0.5 * fake_model_m_s(s) + 1e-3; }
+
+DataPoint point(const std::string& id, double a_mm, double f_hz, double theta_deg) {
+  DataPoint p;
+  p.id = id;
+  p.overrides = {{"amplitude_mm", a_mm}, {"frequency_hz", f_hz}, {"incline_deg", theta_deg}};
+  p.scenario = apply_overrides(paper_scenario(), p.overrides, id);
+  p.velocity_m_s = fake_dem_m_s(p.scenario);
+  p.velocity_spread_m_s = 0.05e-3;  // periods 0: the spread is the mean's uncertainty
+  return p;
+}
+
+// n points on a seeded scatter over A 0.2-0.55 mm, f 35-65 Hz, theta 2-8 deg.
+std::vector<DataPoint> scatter(const std::string& prefix, int n, unsigned seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<DataPoint> out;
+  for (int i = 0; i < n; ++i)
+    out.push_back(point(prefix + std::to_string(i), 0.2 + 0.35 * u(random), 35.0 + 30.0 * u(random), 2.0 + 6.0 * u(random)));
+  return out;
+}
+
+DemCorrection train(const std::vector<DataPoint>& points, const std::vector<std::string>& datasets) {
+  std::vector<double> model;
+  for (const auto& p : points) model.push_back(fake_model_m_s(p.scenario));
+  const Model& m = find_model("layered");
+  return train_dem_correction(m.name(), "test", resolve_parameters(m, {}), points, datasets, model, GpFitSettings{});
+}
+
+std::vector<std::string> all_in(const std::string& name, size_t n) { return std::vector<std::string>(n, name); }
+
+}  // namespace
+
+TEST_CASE("dem correction: learns a map from the model's v_c to the DEM's that the model lacks",
+          "[calibrate][correction]") {
+  const auto points = scatter("p", 40, 3);
+  const DemCorrection c = train(points, all_in("a", points.size()));
+  for (const auto& [a, f, th] : {std::tuple{0.3, 45.0, 4.0}, std::tuple{0.45, 55.0, 6.0}, std::tuple{0.38, 40.0, 3.0}}) {
+    const DataPoint q = point("new", a, f, th);
+    const CorrectedVelocity v = corrected_velocity(c, q.scenario, fake_model_m_s(q.scenario));
+    const double truth = fake_dem_m_s(q.scenario), plain = fake_model_m_s(q.scenario);
+    INFO("A " << a << " f " << f << " theta " << th << ": truth " << truth << " corrected " << v.v_c_m_s << " +- "
+              << v.standard_deviation_m_s << ", model " << plain);
+    CHECK(std::abs(v.v_c_m_s - truth) < 0.3e-3);
+    CHECK(std::abs(v.v_c_m_s - truth) < std::abs(plain - truth) / 3.0);
+    CHECK(std::abs(v.v_c_m_s - truth) < 3.0 * v.standard_deviation_m_s + 0.05e-3);
+    CHECK(v.state == classify_flow(v.v_c_m_s));
+  }
+}
+
+TEST_CASE("dem correction: answers only inside the box of its training points", "[calibrate][correction]") {
+  const auto points = scatter("p", 12, 5);
+  const DemCorrection c = train(points, all_in("a", points.size()));
+  const DataPoint far = point("far", 0.9, 50.0, 5.0);
+  CHECK_THROWS_WITH(corrected_velocity(c, far.scenario, 0.0), Catch::Contains("amplitude_mm"));
+  Scenario moon = points.front().scenario;
+  moon.environment = environment_for_planet("moon");
+  CHECK_THROWS_WITH(corrected_velocity(c, moon, 0.0), Catch::Contains("gravity"));
+  CHECK_NOTHROW(corrected_velocity(c, points.front().scenario, 0.0));
+}
+
+TEST_CASE("dem correction: read back from its file it gives the same answers", "[calibrate][correction]") {
+  const auto points = scatter("p", 15, 9);
+  const DemCorrection c = train(points, all_in("a", points.size()));
+  const auto path = std::filesystem::temp_directory_path() / "vibcon-dem-correction-test.json";
+  std::ofstream(path) << dem_correction_to_json(c).dump(2);
+  const DemCorrection back = read_dem_correction(path.string(), find_model("layered"));
+  const DataPoint q = point("q", 0.33, 47.0, 5.5);
+  const CorrectedVelocity a = corrected_velocity(c, q.scenario, 2e-3), b = corrected_velocity(back, q.scenario, 2e-3);
+  CHECK(b.v_c_m_s == Approx(a.v_c_m_s).epsilon(1e-12));
+  CHECK(b.standard_deviation_m_s == Approx(a.standard_deviation_m_s).epsilon(1e-9));
+  CHECK(back.model_parameters == c.model_parameters);
+  CHECK_THROWS_WITH(read_dem_correction(path.string(), find_model("single-body")), Catch::Contains("not single-body"));
+  auto broken = dem_correction_to_json(c);
+  broken["hyperparameters"]["length_scales"].erase("tan_beta");
+  std::ofstream(path) << broken.dump();
+  CHECK_THROWS_WITH(read_dem_correction(path.string(), find_model("layered")), Catch::Contains("tan_beta: missing"));
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("dem correction: cross-validation predicts each dataset by a correction trained on the others alone",
+          "[calibrate][correction]") {
+  const auto a = scatter("a", 14, 11), b = scatter("b", 14, 12);
+  std::vector<DataPoint> both = a;
+  both.insert(both.end(), b.begin(), b.end());
+  std::vector<std::string> names = all_in("A", a.size());
+  for (size_t i = 0; i < b.size(); ++i) names.push_back("B");
+  const DemCorrection c = train(both, names);
+  const auto rows = cross_validate(c, GpFitSettings{});
+  REQUIRE(rows.size() == both.size());
+  const DemCorrection only_a = train(a, all_in("A", a.size()));
+  int checked = 0;
+  for (const auto& r : rows) {
+    if (r.dataset != "B") continue;
+    const DataPoint& p = b[static_cast<size_t>(std::stoi(r.id.substr(1)))];
+    // Cross-validation also judges points outside the others' box; corrected_velocity refuses them.
+    if (!outside_calibrated_range(only_a.range, p.scenario).empty()) continue;
+    ++checked;
+    INFO(r.id);
+    CHECK(r.corrected_m_s == Approx(corrected_velocity(only_a, p.scenario, r.model_m_s).v_c_m_s).epsilon(1e-9));
+    CHECK(r.model_m_s == fake_model_m_s(p.scenario));
+  }
+  CHECK(checked >= 5);
+}
+
+TEST_CASE("dem correction: verify judges it only on points it was not trained on", "[calibrate][correction]") {
+  const auto points = scatter("p", 12, 13);
+  const DemCorrection c = train(points, all_in("A", points.size()));
+  // The first point again under the same dataset name is left out; under another it is judged.
+  const std::vector<DataPoint> judged = {points[0], points[0], point("new", 0.3, 45.0, 4.0)};
+  const VerifySummary s = verify_corrected(find_model("layered"), c, "test", judged, {"A", "B", "B"}, PredictOptions{});
+  CHECK(s.rows.size() == 2);
+  REQUIRE(s.left_out.size() == 1);
+  CHECK(s.left_out[0] == "p0: trained the correction");
+  CHECK(s.model == "layered+dem-correction");
+}
+
+TEST_CASE("dem correction: too few points, a smooth floor or a repeated point are refused", "[calibrate][correction]") {
+  const auto points = scatter("p", 12, 17);
+  std::vector<DataPoint> few(points.begin(), points.begin() + 9);
+  CHECK_THROWS_WITH(train(few, all_in("A", few.size())), Catch::Contains("at least 10"));
+  std::vector<DataPoint> smooth = points;
+  smooth[3].scenario = apply_overrides(paper_scenario(), {{"smooth_floor", true}}, "p3");
+  CHECK_THROWS_WITH(train(smooth, all_in("A", smooth.size())), Catch::Contains("smooth floor"));
+  std::vector<DataPoint> twice = points;
+  twice[5].id = "p4";
+  CHECK_THROWS_WITH(train(twice, all_in("A", twice.size())), Catch::Contains("appears twice"));
+  std::vector<std::string> names = all_in("A", twice.size());
+  names[5] = "B";
+  CHECK_NOTHROW(train(twice, names));  // the same id in two datasets is two points
+}
