@@ -253,8 +253,9 @@ DemCorrection read_dem_correction(const std::string& path, const Model& model) {
     training.push_back(std::move(p));
   }
   GpTrainingData data = training_data(range, scale, training);
-  const std::string label = need(j, "model_calibration", path).is_string() ? j["model_calibration"].get<std::string>() : "";
-  return DemCorrection{model.name(), label, params, range, scale, std::move(training),
+  const nlohmann::json& label = need(j, "model_calibration", path);
+  if (!label.is_string()) throw InputError(where_in(path, "model_calibration") + ": must be text");
+  return DemCorrection{model.name(), label.get<std::string>(), params, range, scale, std::move(training),
                        GaussianProcess(std::move(data), std::move(h))};
 }
 

@@ -1,6 +1,8 @@
 // `vibcon correct`: trains a model's DEM correction (a Gaussian process from the design
 // quantities and the model's v_c to the DEM's v_c) on DEM datasets, reports how well each
 // dataset is predicted when it is left out of the training, and writes the correction JSON.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
