@@ -80,6 +80,7 @@ VerifySummary verify_corrected(const Model& model, const DemCorrection& correcti
   if (datasets.size() != points.size()) throw InputError("verify: one dataset name per point is needed");
   std::vector<VerifyRow> rows;
   std::vector<std::string> left_out;
+  size_t left_out_trained = 0;
   for (size_t i = 0; i < points.size(); ++i) {
     const DataPoint& p = points[i];
     const bool trained = std::any_of(correction.training.begin(), correction.training.end(), [&](const CorrectionPoint& c) {
@@ -87,6 +88,7 @@ VerifySummary verify_corrected(const Model& model, const DemCorrection& correcti
     });
     if (trained) {
       left_out.push_back(p.id + ": trained the correction");
+      ++left_out_trained;
       continue;
     }
     const auto outside = outside_calibrated_range(correction.range, p.scenario);
@@ -105,6 +107,7 @@ VerifySummary verify_corrected(const Model& model, const DemCorrection& correcti
   }
   VerifySummary s = summarize_rows(model.name() + "+dem-correction", label, std::move(rows));
   s.left_out = std::move(left_out);
+  s.left_out_trained = left_out_trained;
   return s;
 }
 

@@ -33,6 +33,7 @@ struct VerifySummary {
   std::string calibration;  // file used, or "defaults"
   std::vector<VerifyRow> rows;
   std::vector<std::string> left_out;  // "id: why" for points a DEM correction could not judge
+  size_t left_out_trained = 0;        // of those, the ones it was trained on (the rest: outside its box)
   double median_abs_error_m_s = 0.0, worst_abs_error_m_s = 0.0;
   double within_goal_rate = 0.0, within_noise_rate = 0.0, state_agreement_rate = 0.0;
   double median_model_time_s = 0.0, median_time_ratio = 0.0;  // DEM / model

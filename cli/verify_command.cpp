@@ -1,10 +1,11 @@
 // `vibcon verify`: calibrated models against DEM points held out of their fit: a table per
-// model, the summary (median and worst |error|, share within the goal, state agreement, model
-// time against DEM time) and a parity plot, one colour per model, as PNG and SVG.
+// model (and per model's DEM correction, on the points it was not trained on), the summary
+// (median and worst |error|, share within the goal, state agreement, model time against DEM
+// time) and a parity plot, one colour per model, as PNG and SVG.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <algorithm>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -153,9 +154,7 @@ void run(const VerifyOptionsCli& o) {
   }
   for (const auto& [m, c] : corrections) {
     calibrate::VerifySummary s = calibrate::verify_corrected(*m, c.first, c.second, points, point_datasets, PredictOptions{});
-    const size_t trained = static_cast<size_t>(std::count_if(s.left_out.begin(), s.left_out.end(), [](const std::string& l) {
-      return l.find(": trained the correction") != std::string::npos;
-    }));
+    const size_t trained = s.left_out_trained;
     if (s.rows.empty()) {
       std::printf("\n%s: no point to judge it on (%zu trained it, %zu outside its box)\n", s.model.c_str(), trained,
                   s.left_out.size() - trained);

@@ -141,6 +141,7 @@ TEST_CASE("dem correction: verify judges it only on points it was not trained on
   CHECK(s.rows.size() == 2);
   REQUIRE(s.left_out.size() == 1);
   CHECK(s.left_out[0] == "p0: trained the correction");
+  CHECK(s.left_out_trained == 1);
   CHECK(s.model == "layered+dem-correction");
 }
 
