@@ -103,6 +103,8 @@ VerifySummary verify_corrected(const Model& model, const DemCorrection& correcti
     VerifyRow r = judge_data_point(p, v.v_c_m_s);
     r.dem_time_s = p.dem_wall_time_s;
     r.model_time_s = t;
+    r.model_sd_m_s = v.standard_deviation_m_s;
+    r.error_in_sd = std::abs(r.error_m_s) / std::hypot(r.model_sd_m_s, r.dem_standard_error_m_s);
     rows.push_back(r);
   }
   VerifySummary s = summarize_rows(model.name() + "+dem-correction", label, std::move(rows));
@@ -116,8 +118,13 @@ VerifySummary summarize_rows(const std::string& model, const std::string& calibr
   s.model = model;
   s.calibration = calibration;
   std::vector<double> errors, times, ratios;
-  int within = 0, noise = 0, agree = 0;
+  int within = 0, noise = 0, agree = 0, with_sd = 0, one_sd = 0, two_sd = 0;
   for (const VerifyRow& r : rows) {
+    if (r.model_sd_m_s > 0.0) {
+      ++with_sd;
+      one_sd += r.error_in_sd <= 1.0;
+      two_sd += r.error_in_sd <= 2.0;
+    }
     errors.push_back(std::abs(r.error_m_s));
     times.push_back(r.model_time_s);
     if (r.dem_time_s > 0.0 && r.model_time_s > 0.0) ratios.push_back(r.dem_time_s / r.model_time_s);
@@ -134,6 +141,8 @@ VerifySummary summarize_rows(const std::string& model, const std::string& calibr
   s.state_agreement_rate = n > 0 ? agree / n : std::nan("");
   s.median_model_time_s = median(times);
   s.median_time_ratio = median(ratios);
+  s.within_1_sd_rate = with_sd > 0 ? one_sd / static_cast<double>(with_sd) : std::nan("");
+  s.within_2_sd_rate = with_sd > 0 ? two_sd / static_cast<double>(with_sd) : std::nan("");
   return s;
 }
 

@@ -26,6 +26,11 @@ struct VerifyRow {
   FlowState dem_state, model_state;
   bool state_ok;
   double dem_time_s, model_time_s;
+  // The model's own uncertainty of its v_c: a DEM correction's standard deviation, 0 for a
+  // model that gives none. Then how many of it, with the DEM's standard error in quadrature,
+  // the error is: |error| / sqrt(model_sd^2 + dem_se^2).
+  double model_sd_m_s = 0.0;
+  double error_in_sd = 0.0;
 };
 
 struct VerifySummary {
@@ -37,6 +42,9 @@ struct VerifySummary {
   double median_abs_error_m_s = 0.0, worst_abs_error_m_s = 0.0;
   double within_goal_rate = 0.0, within_noise_rate = 0.0, state_agreement_rate = 0.0;
   double median_model_time_s = 0.0, median_time_ratio = 0.0;  // DEM / model
+  // Shares of the rows with a model_sd whose error is within 1 and within 2 of error_in_sd's
+  // units (NaN when no row has one): about 68 % and 95 % for an honest normal uncertainty.
+  double within_1_sd_rate = 0.0, within_2_sd_rate = 0.0;
 };
 
 // |error| <= max(0.2 |v_DEM|, 0.5 mm/s): the goal of issue-level verification.

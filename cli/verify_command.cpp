@@ -63,6 +63,9 @@ void print_stats(const char* label, const calibrate::VerifySummary& s) {
               "states agree %.0f %%, model %.2f ms per point, DEM/model time %.3g\n",
               label, mm(s.median_abs_error_m_s), mm(s.worst_abs_error_m_s), 100 * s.within_goal_rate,
               100 * s.within_noise_rate, 100 * s.state_agreement_rate, 1e3 * s.median_model_time_s, s.median_time_ratio);
+  if (std::isfinite(s.within_2_sd_rate))
+    std::printf("  %s: error within 1 / 2 of the model's standard deviation (with the DEM's se) %.0f %% / %.0f %%\n",
+                label, 100 * s.within_1_sd_rate, 100 * s.within_2_sd_rate);
 }
 
 std::string band_label(const calibrate::GammaBand& b) {
@@ -97,7 +100,9 @@ nlohmann::json stats_json(const calibrate::VerifySummary& s) {
           {"within_2_dem_se_rate", s.within_noise_rate},
           {"state_agreement_rate", s.state_agreement_rate},
           {"median_model_time_s", s.median_model_time_s},
-          {"median_dem_to_model_time_ratio", s.median_time_ratio}};
+          {"median_dem_to_model_time_ratio", s.median_time_ratio},
+          {"within_1_model_sd_rate", std::isfinite(s.within_1_sd_rate) ? nlohmann::json(s.within_1_sd_rate) : nlohmann::json()},
+          {"within_2_model_sd_rate", std::isfinite(s.within_2_sd_rate) ? nlohmann::json(s.within_2_sd_rate) : nlohmann::json()}};
 }
 
 void run(const VerifyOptionsCli& o) {
@@ -175,7 +180,8 @@ void run(const VerifyOptionsCli& o) {
                         {"dem_standard_error_mm_s", units::m_to_mm(r.dem_standard_error_m_s)},
                         {"model_v_c_mm_s", units::m_to_mm(r.model_m_s)}, {"error_mm_s", units::m_to_mm(r.error_m_s)},
                         {"within_goal", r.within_goal}, {"within_2_dem_se", r.within_noise}, {"dem_state", state_number(r.dem_state)},
-                        {"model_state", state_number(r.model_state)}, {"dem_time_s", r.dem_time_s}, {"model_time_s", r.model_time_s}});
+                        {"model_state", state_number(r.model_state)}, {"dem_time_s", r.dem_time_s}, {"model_time_s", r.model_time_s},
+                        {"model_sd_mm_s", units::m_to_mm(r.model_sd_m_s)}});
       nlohmann::json m = stats_json(s);
       m["model"] = s.model;
       m["calibration"] = s.calibration;

@@ -1,7 +1,8 @@
 // The DEM correction on synthetic data with a known answer: it learns a map from the model's
 // v_c to the DEM's that the model does not have, answers only inside its training box, reads
 // back what it wrote, cross-validates each dataset with a correction trained on the others
-// alone, and verify judges it only on points it was not trained on.
+// alone, and verify judges it only on points it was not trained on, with its error counted in
+// its own standard deviations.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -143,6 +144,17 @@ TEST_CASE("dem correction: verify judges it only on points it was not trained on
   CHECK(s.left_out[0] == "p0: trained the correction");
   CHECK(s.left_out_trained == 1);
   CHECK(s.model == "layered+dem-correction");
+  int one = 0, two = 0;
+  for (const auto& r : s.rows) {
+    REQUIRE(r.model_sd_m_s > 0.0);
+    CHECK(r.error_in_sd == Approx(std::abs(r.error_m_s) / std::hypot(r.model_sd_m_s, r.dem_standard_error_m_s)));
+    one += r.error_in_sd <= 1.0;
+    two += r.error_in_sd <= 2.0;
+  }
+  CHECK(s.within_1_sd_rate == one / 2.0);
+  CHECK(s.within_2_sd_rate == two / 2.0);
+  // A model without an uncertainty of its own has no such share.
+  CHECK(std::isnan(verify_model(find_model("layered"), c.model_parameters, "plain", judged, PredictOptions{}).within_2_sd_rate));
 }
 
 TEST_CASE("dem correction: too few points, a smooth floor or a repeated point are refused", "[calibrate][correction]") {
