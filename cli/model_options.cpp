@@ -46,6 +46,28 @@ std::string calibrated_range_line(const std::optional<CalibratedRange>& range, c
 
 const Model& chosen_model(const ModelOptions& o) { return find_model(o.model); }
 
+std::optional<calibrate::DemCorrection> chosen_dem_correction(const std::string& file_or_shipped,
+                                                              const ModelOptions& o, const Model& model) {
+  if (file_or_shipped.empty()) return std::nullopt;
+  if (!o.params.empty() || !o.calibration.empty())
+    throw InputError("--dem-correction: runs the model with the parameters it was trained with; leave out --param and --calibration");
+  const std::string path =
+      file_or_shipped == "shipped" ? calibrate::shipped_dem_correction_path(model.name()) : file_or_shipped;
+  try {
+    return calibrate::read_dem_correction(path, model);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--dem-correction: ") + e.what());
+  }
+}
+
+ModelChoice choice_of(const calibrate::DemCorrection& c) {
+  return {c.model_parameters, c.model_calibration + " (as the DEM correction was trained)", c.range};
+}
+
+std::string dem_correction_label(const std::string& file_or_shipped, const Model& model) {
+  return file_or_shipped == "shipped" ? "shipped calibrations/" + model.name() + "-dem-correction.json" : file_or_shipped;
+}
+
 ModelChoice chosen_parameters(const ModelOptions& o, const Model& model) {
   const auto calibration = calibration_of(o, model);
   ParameterValues given = calibration ? calibration->parameters : ParameterValues{};

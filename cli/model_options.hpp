@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "calibrate/dem_correction.hpp"
 #include "core/calibrated_range.hpp"
 #include "models/model.hpp"
 
@@ -31,6 +32,14 @@ struct ModelChoice {
   std::optional<CalibratedRange> range;  // none for the defaults or a file without a range
 };
 ModelChoice chosen_parameters(const ModelOptions& opts, const Model& model);
+// A command's --dem-correction FILE|shipped (none for ""); InputError when it comes with
+// --param or --calibration (the correction fixes the model's parameters) or cannot be read.
+std::optional<calibrate::DemCorrection> chosen_dem_correction(const std::string& file_or_shipped,
+                                                              const ModelOptions& opts, const Model& model);
+// The choice a DEM correction makes: its parameters, their label, its box as the range.
+ModelChoice choice_of(const calibrate::DemCorrection& c);
+// "shipped calibrations/<model>-dem-correction.json" for "shipped", else the file.
+std::string dem_correction_label(const std::string& file_or_shipped, const Model& model);
 // "calibrated_range": {"inside", "outside": [...]} for a result file; null without a range.
 nlohmann::json calibrated_range_report(const std::optional<CalibratedRange>& range, const Scenario& s);
 // One line for a person: inside the range, or which quantities leave it; empty without a range.

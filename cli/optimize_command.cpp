@@ -42,6 +42,7 @@ struct OptimizeOptionsCli {
   std::optional<std::string> band_hz;
   bool any_state = false;
   bool within_calibration = false;
+  std::string dem_correction;  // file, "shipped", or empty for none
   std::optional<std::string> robust_gravities;
   std::optional<double> fin_tolerance_mm;
   std::optional<int> starts, evaluations;
@@ -220,13 +221,22 @@ nlohmann::json point_json(const DesignPoint& d) {
   return {{"values", d.values}, {"objective", d.objective}, {"prediction", prediction_to_json(d.prediction)}};
 }
 
+nlohmann::json estimate_json(const DesignPoint& d) {
+  if (!d.estimate) return nullptr;
+  return {{"v_c_mm_s", d.estimate->v_c_m_s * 1e3}, {"standard_deviation_mm_s", d.estimate->standard_deviation_m_s * 1e3}};
+}
+
 void run(const OptimizeOptionsCli& o) {
   require_writable_output("--history", o.history_csv);
   if (!o.plot_prefix.empty()) require_writable_output("--plot", o.plot_prefix + ".png");
   DesignProblem p;
   p.base = build_scenario(o.scenario);
   p.model = &chosen_model(o.model);
-  const ModelChoice choice = chosen_parameters(o.model, *p.model);
+  // Shared by the search's threads; read once, before any work.
+  std::shared_ptr<const calibrate::DemCorrection> correction;
+  if (auto c = chosen_dem_correction(o.dem_correction, o.model, *p.model))
+    correction = std::make_shared<const calibrate::DemCorrection>(std::move(*c));
+  const ModelChoice choice = correction ? choice_of(*correction) : chosen_parameters(o.model, *p.model);
   p.parameters = choice.parameters;
   p.variables = default_design_variables();
   p.predict.max_periods = 200;  // per evaluation; chaotic designs are valued conservatively anyway
@@ -242,6 +252,16 @@ void run(const OptimizeOptionsCli& o) {
       throw InputError("--within-calibration: the " + p.model->name() + " model's parameters come from " +
                        calibration + ", which records no calibrated range");
     keep_within_calibrated_range(p, *range);
+  }
+  if (correction) {
+    // The correction answers only inside its box, so the search stays there; a design the
+    // search tries outside it (Gamma is a constraint, not a bound) is valued as not conveying.
+    keep_within_calibrated_range(p, correction->range, "--dem-correction");
+    p.velocity_estimate = [correction](const Scenario& s, const Prediction& pred) {
+      if (!outside_calibrated_range(correction->range, s).empty()) return VelocityEstimate{-1.0, 0.0};
+      const auto v = calibrate::corrected_velocity(*correction, s, pred.conveying_velocity_m_s);
+      return VelocityEstimate{v.v_c_m_s, v.standard_deviation_m_s};
+    };
   }
   if (ss.starts < 1 || ss.starts > 64) throw_bad_field("starts", ss.starts, "must be in [1, 64]");
   if (ss.global_evaluations < 10 || ss.global_evaluations > 1000000)
@@ -307,6 +327,9 @@ void run(const OptimizeOptionsCli& o) {
                         {"wall_time_s", wall_s},
                         {"calibration", calibration},
                         {"optimum_calibrated_range", calibrated_range_report(range, r.optimum.scenario)},
+                        {"dem_correction", correction ? nlohmann::json(dem_correction_label(o.dem_correction, *p.model)) : nlohmann::json()},
+                        {"optimum_dem_corrected", estimate_json(r.optimum)},
+                        {"baseline_dem_corrected", estimate_json(r.baseline)},
                         {"dem_optimum", dem_optimum},
                         {"dem_baseline", dem_baseline},
                         {"scenario", scenario_to_json(r.optimum.scenario)},
@@ -327,6 +350,12 @@ void run(const OptimizeOptionsCli& o) {
               r.baseline.objective, r.baseline.prediction.conveying_velocity_m_s * 1e3,
               state_number(r.baseline.prediction.state));
   if (r.baseline.objective > 0.0) std::printf("  improvement x %.2f\n", improvement);
+  if (correction && r.optimum.estimate && r.baseline.estimate)
+    std::printf("  corrected   DEM-corrected v_c = %+.3f +- %.3f mm/s at the optimum, %+.3f +- %.3f at the baseline "
+                "(optimised: v - 2 sd; %s)\n",
+                r.optimum.estimate->v_c_m_s * 1e3, r.optimum.estimate->standard_deviation_m_s * 1e3,
+                r.baseline.estimate->v_c_m_s * 1e3, r.baseline.estimate->standard_deviation_m_s * 1e3,
+                dem_correction_label(o.dem_correction, *p.model).c_str());
   std::printf("  active      ");
   for (const auto& a : r.active_constraints) std::printf("%s ", a.c_str());
   std::printf("%s\n  sensitivity", r.active_constraints.empty() ? "(none)" : "");
@@ -377,6 +406,8 @@ void register_optimize_command(CLI::App& app) {
   cmd->add_option("--resonance-hz", o->resonance_hz, "Trough's first bending mode [Hz] (default 63)")->group(g);
   cmd->add_option("--resonance-margin-hz", o->resonance_margin_hz, "Keep |f - resonance| >= this [Hz] (default 5; 0 off; ignored by the oblique model)")->group(g);
   cmd->add_flag("--any-state", o->any_state, "Do not require State 3 at the optimum")->group(g);
+  cmd->add_option("--dem-correction", o->dem_correction,
+                  "Optimise the DEM-corrected v_c (vibcon correct) of this file, or 'shipped', inside its box");
   cmd->add_flag("--within-calibration", o->within_calibration,
                 "Keep A, f, Gamma, theta and the fins inside the range of the DEM points the "
                 "model's calibration was fitted to")->group(g);

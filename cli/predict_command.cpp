@@ -31,21 +31,6 @@ struct PredictOptionsCli {
   std::string dem_correction;  // file, "shipped", or empty for none
 };
 
-// The DEM correction asked for; it fixes the model's parameters to those it was trained with,
-// so --param and --calibration cannot go with it.
-std::optional<calibrate::DemCorrection> chosen_correction(const PredictOptionsCli& o, const Model& model) {
-  if (o.dem_correction.empty()) return std::nullopt;
-  if (!o.model.params.empty() || !o.model.calibration.empty())
-    throw InputError("--dem-correction: runs the model with the parameters it was trained with; leave out --param and --calibration");
-  const std::string path =
-      o.dem_correction == "shipped" ? calibrate::shipped_dem_correction_path(model.name()) : o.dem_correction;
-  try {
-    return calibrate::read_dem_correction(path, model);
-  } catch (const InputError& e) {
-    throw InputError(std::string("--dem-correction: ") + e.what());
-  }
-}
-
 void print_correction(const calibrate::CorrectedVelocity& v, const std::string& file) {
   std::printf("  DEM-corrected v_c %+.4f mm/s +- %.4f (the correction's standard deviation), state %d (%s)\n",
               units::m_to_mm(v.v_c_m_s), units::m_to_mm(v.standard_deviation_m_s), state_number(v.state),
@@ -96,15 +81,8 @@ void run(const PredictOptionsCli& o) {
   if (!o.trajectory_csv.empty()) require_writable_output("--trajectory", o.trajectory_csv);
   const Scenario s = build_scenario(o.scenario);
   const Model& model = chosen_model(o.model);
-  const std::optional<calibrate::DemCorrection> correction = chosen_correction(o, model);
-  ModelChoice choice;
-  if (correction) {
-    choice.parameters = correction->model_parameters;
-    choice.calibration = correction->model_calibration + " (as the DEM correction was trained)";
-    choice.range = correction->range;
-  } else {
-    choice = chosen_parameters(o.model, model);
-  }
+  const std::optional<calibrate::DemCorrection> correction = chosen_dem_correction(o.dem_correction, o.model, model);
+  const ModelChoice choice = correction ? choice_of(*correction) : chosen_parameters(o.model, model);
   const ParameterValues& params = choice.parameters;
   PredictOptions po;
   po.relative_tolerance = o.tolerance;
@@ -136,9 +114,7 @@ void run(const PredictOptionsCli& o) {
   } else {
     print_table(s, p, wall_ms, calibration, calibrated_range_line(range, s, calibration));
     if (corrected)
-      print_correction(*corrected, o.dem_correction == "shipped"
-                                       ? "shipped calibrations/" + model.name() + "-dem-correction.json"
-                                       : o.dem_correction);
+      print_correction(*corrected, dem_correction_label(o.dem_correction, model));
   }
 }
 

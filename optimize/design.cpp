@@ -106,6 +106,7 @@ struct Evaluated {
   double worst_velocity = 0.0;  // conservative v_c, worst condition
   bool valid = true;            // the variables make a valid scenario
   Prediction nominal;
+  std::optional<VelocityEstimate> nominal_estimate;
   Scenario scenario;
 };
 
@@ -141,10 +142,16 @@ Evaluated evaluate(const DesignProblem& p, const std::map<std::string, double>& 
         }
       }
       const Prediction pred = p.model->predict(sc, p.parameters, p.predict);
-      const double v = pred.conveying_velocity_m_s - 2.0 * pred.standard_error_m_s;
+      std::optional<VelocityEstimate> estimate;
+      if (p.velocity_estimate) estimate = p.velocity_estimate(sc, pred);
+      const double v = estimate ? estimate->v_c_m_s - 2.0 * estimate->standard_deviation_m_s
+                                : pred.conveying_velocity_m_s - 2.0 * pred.standard_error_m_s;
       e.worst_velocity = std::min(e.worst_velocity, v);
       e.objective = std::min(e.objective, objective_value(p, sc, v));
-      if (first) e.nominal = pred;
+      if (first) {
+        e.nominal = pred;
+        e.nominal_estimate = estimate;
+      }
       first = false;
     }
   }
@@ -207,7 +214,7 @@ std::vector<std::pair<std::string, double>> design_constraint_values(
   return out;
 }
 
-void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range) {
+void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range, const std::string& option) {
   auto where = [](const QuantityRange& q) {
     return "the calibrated range " + number(q.lower) + ".." + number(q.upper);
   };
@@ -219,7 +226,7 @@ void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range
         values.insert(values.end(), p.robust_gravities_m_s2.begin(), p.robust_gravities_m_s2.end());
       for (double v : values)
         if (!in_range(q, v))
-          throw InputError("--within-calibration: " + q.name + " = " + number(v) + " is outside " +
+          throw InputError(option + ": " + q.name + " = " + number(v) + " is outside " +
                            where(q) + ", and the optimiser does not move it");
       continue;
     }
@@ -230,12 +237,12 @@ void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range
       listed = true;
       if (v.fixed) {
         if (!in_range(q, *v.fixed))
-          throw InputError("--within-calibration: " + v.name + " is fixed at " + number(*v.fixed) +
+          throw InputError(option + ": " + v.name + " is fixed at " + number(*v.fixed) +
                            ", outside " + where(q));
         continue;
       }
       if (v.upper < q.lower || v.lower > q.upper)
-        throw InputError("--within-calibration: " + v.name + "'s bounds [" + number(v.lower) + ", " +
+        throw InputError(option + ": " + v.name + "'s bounds [" + number(v.lower) + ", " +
                          number(v.upper) + "] miss " + where(q));
       v.lower = std::max(v.lower, q.lower);
       v.upper = std::min(v.upper, q.upper);
@@ -244,7 +251,7 @@ void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range
     if (!listed) {
       const double v = calibrated_quantity(p.base, q.name);
       if (!in_range(q, v))
-        throw InputError("--within-calibration: " + q.name + " = " + number(v) + " is outside " +
+        throw InputError(option + ": " + q.name + " = " + number(v) + " is outside " +
                          where(q) + ", and the optimiser does not move it");
     }
   }
@@ -334,9 +341,10 @@ void validate_design(const DesignProblem& p) {
 }
 
 double evaluate_design(const DesignProblem& p, const std::map<std::string, double>& values,
-                       Prediction* nominal, Scenario* scenario) {
+                       Prediction* nominal, Scenario* scenario, std::optional<VelocityEstimate>* estimate) {
   const Evaluated e = evaluate(p, values);
   if (nominal) *nominal = e.nominal;
+  if (estimate) *estimate = e.nominal_estimate;
   if (scenario) *scenario = e.scenario;
   return e.objective;
 }
@@ -423,7 +431,7 @@ DesignResult optimize_design(const DesignProblem& p, const SearchSettings& setti
     DesignPoint d;
     d.values = fixed;
     for (size_t i = 0; i < names.size(); ++i) d.values[names[i]] = x[i];
-    d.objective = evaluate_design(p, d.values, &d.prediction, &d.scenario);
+    d.objective = evaluate_design(p, d.values, &d.prediction, &d.scenario, &d.estimate);
     return d;
   };
   r.optimum = point(r.search.x);

@@ -2,6 +2,7 @@
 // hardware puts on them, what to maximise, and for which gravities. Built on the generic
 // search (optimize/search) over any registered reduced model.
 #pragma once
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -41,6 +42,12 @@ DesignObjective parse_design_objective(const std::string& name);
 std::string objective_name(DesignObjective o);
 std::string objective_unit(DesignObjective o);
 
+// A v_c with its uncertainty from something other than the model's own prediction.
+struct VelocityEstimate {
+  double v_c_m_s = 0.0;
+  double standard_deviation_m_s = 0.0;
+};
+
 struct DesignProblem {
   Scenario base;  // the starting design; values of fixed and absent variables come from it
   const Model* model = nullptr;
@@ -55,6 +62,10 @@ struct DesignProblem {
   PredictOptions predict;
   // Keep every design inside the calibration's range (see keep_within_calibrated_range).
   std::optional<CalibratedRange> within;
+  // When set, what is optimised instead of the model's v_c, from the scenario and the model's
+  // prediction there (a DEM correction of the model's answer). Its conservative value is
+  // v - 2 sd, as the model's own is v_c - 2 standard errors.
+  std::function<VelocityEstimate(const Scenario&, const Prediction&)> velocity_estimate;
 };
 
 struct DesignPoint {
@@ -62,6 +73,7 @@ struct DesignPoint {
   double objective = 0.0;                // the conservative value optimised (see README)
   Prediction prediction;                 // nominal conditions
   Scenario scenario;
+  std::optional<VelocityEstimate> estimate;  // the problem's velocity_estimate there, if it has one
 };
 
 struct DesignResult {
@@ -83,15 +95,18 @@ void validate_design(const DesignProblem& p);
 // over: each free variable's bounds are intersected with its calibrated range, and Gamma's
 // range becomes a constraint (calibrated_gamma_min/max). InputError, naming the quantity, when
 // a fixed variable, the bed depth or a gravity the design is valued at lies outside the range
-// (the optimiser cannot move them), or when a variable's bounds miss its range.
-void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range);
+// (the optimiser cannot move them), or when a variable's bounds miss its range; the message
+// starts with `option`, the flag that asked for it.
+void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range,
+                                  const std::string& option = "--within-calibration");
 
 DesignResult optimize_design(const DesignProblem& p, const SearchSettings& settings);
 
 // The conservative objective of one design (used by the search, exposed for tests and
 // brute-force comparison). `constraint_violation` receives the worst scaled constraint.
 double evaluate_design(const DesignProblem& p, const std::map<std::string, double>& values,
-                       Prediction* nominal = nullptr, Scenario* scenario = nullptr);
+                       Prediction* nominal = nullptr, Scenario* scenario = nullptr,
+                       std::optional<VelocityEstimate>* estimate = nullptr);
 std::vector<std::pair<std::string, double>> design_constraint_values(
     const DesignProblem& p, const std::map<std::string, double>& values);
 

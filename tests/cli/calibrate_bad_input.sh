@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Bad input to campaign, calibrate and verify: one error line naming the problem, exit code 2,
+# Bad input to campaign, calibrate, verify and the DEM correction (correct, and predict, verify and
+# optimize with it): one error line naming the problem, exit code 2,
 # no file written. Usage: calibrate_bad_input.sh <vibcon executable>
 set -u
 vibcon=$1
@@ -81,6 +82,10 @@ expect_rejected "a DEM correction outside its box" "answers only inside the box 
   predict -m layered --dem-correction shipped --amplitude-mm 1.5 --trajectory "$work/out/t.csv"
 expect_rejected "a DEM correction on the Moon" "gravity_m_s2 = 1.62" \
   predict -m layered --dem-correction shipped --planet moon --json
+expect_rejected "an optimum by a DEM correction on the Moon" "--dem-correction: gravity_m_s2 = 1.62 is outside" \
+  optimize -m layered --dem-correction shipped --planet moon --history "$work/out/h.csv" --no-plot
+expect_rejected "an optimum by a DEM correction with other parameters" "leave out --param and --calibration" \
+  optimize -m layered --dem-correction shipped --calibration none --history "$work/out/h.csv" --no-plot
 
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

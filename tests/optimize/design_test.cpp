@@ -1,8 +1,10 @@
 // Conveyor design optimisation on the single-body model: the optimum beats a brute-force grid
-// of the same space, constraints hold there, fixed variables stay fixed, bad designs are refused.
+// of the same space, constraints hold there, fixed variables stay fixed, a velocity estimate
+// (a DEM correction) steers it to its own conservative peak, bad designs are refused.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include "core/design_variables.hpp"
@@ -70,6 +72,28 @@ TEST_CASE("constraints hold at the optimum and fixed variables stay fixed") {
   CHECK(r.optimum.scenario.trough.fins.tan_alpha() == 2.0);
   CHECK(r.optimum.prediction.state == FlowState::Conveyed);
   for (const auto& e : r.search.history) CHECK(e.x.size() == 2);  // only the free ones move
+}
+
+TEST_CASE("a velocity estimate in place of the model's v_c steers the search to its peak less twice its deviation") {
+  DesignProblem p = small_problem();
+  // 10 mm/s at 48 Hz falling off as a parabola, whatever the amplitude; no deviation below
+  // 45 Hz and 0.5 mm/s per Hz above. The conservative v - 2 sd then peaks at the kink, 45 Hz.
+  p.velocity_estimate = [](const Scenario& s, const Prediction&) {
+    const double f = s.drive.frequency_hz();
+    const double v_mm_s = 10.0 * (1.0 - std::pow((f - 48.0) / 10.0, 2));
+    return VelocityEstimate{v_mm_s * 1e-3, 0.5e-3 * std::max(0.0, f - 45.0)};
+  };
+  const DesignResult r = optimize_design(p, quick());
+  REQUIRE(r.feasible);
+  CHECK(r.optimum.values.at("frequency_hz") == Approx(45.0).margin(0.3));
+  REQUIRE(r.optimum.estimate);
+  REQUIRE(r.baseline.estimate);
+  const double conservative = r.optimum.estimate->v_c_m_s - 2.0 * r.optimum.estimate->standard_deviation_m_s;
+  CHECK(r.optimum.objective == Approx(conveying_rate_per_s(conservative, r.optimum.scenario)));
+  // Without the estimate a design is valued by the model, and carries none.
+  std::optional<VelocityEstimate> none;
+  evaluate_design(small_problem(), r.optimum.values, nullptr, nullptr, &none);
+  CHECK_FALSE(none);
 }
 
 TEST_CASE("bad designs are refused before any search") {
