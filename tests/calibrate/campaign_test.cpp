@@ -213,6 +213,8 @@ TEST_CASE("the embedded engine's cache keys are those of the shipped reference c
                                     std::pair{"data/campaigns/verification-blind.toml", size_t{12}},
                                     std::pair{"data/campaigns/verification-blind2.toml", size_t{16}},
                                     std::pair{"data/campaigns/verification-blind3.toml", size_t{20}},
+                                    std::pair{"data/campaigns/verification-blind4.toml", size_t{20}},
+                                    std::pair{"data/campaigns/optimum-check.toml", size_t{3}},
                                     std::pair{"data/campaigns/replicates.toml", size_t{14}}}) {
     const CampaignDesign d = read_campaign(file);
     REQUIRE(d.points.size() == count);
