@@ -342,9 +342,9 @@ void run(const OptimizeOptionsCli& o) {
               objective_unit(p.objective).c_str(), r.free_variables.size(), ss.starts);
   std::printf("  optimum    ");
   for (const auto& [k, v] : r.optimum.values) std::printf(" %s = %.4g", k.c_str(), v);
-  std::printf("\n  objective   %.5g%s (v_c = %+.3f mm/s, state %d, R_c = %.4f 1/s)\n",
+  std::printf("\n  objective   %.5g%s (%s = %+.3f mm/s, state %d, R_c = %.4f 1/s)\n",
               r.optimum.objective, r.feasible ? "" : "  INFEASIBLE: no point met every constraint",
-              r.optimum.prediction.conveying_velocity_m_s * 1e3,
+              correction ? "the model's own v_c" : "v_c", r.optimum.prediction.conveying_velocity_m_s * 1e3,
               state_number(r.optimum.prediction.state), r.optimum.prediction.conveying_rate_per_s);
   std::printf("  baseline    %.5g (the starting design: v_c = %+.3f mm/s, state %d)\n",
               r.baseline.objective, r.baseline.prediction.conveying_velocity_m_s * 1e3,
