@@ -56,29 +56,32 @@ double gp_kernel(const GpHyperparameters& h, const Eigen::VectorXd& a, const Eig
   return h.signal_sd * h.signal_sd * std::exp(-0.5 * r2);
 }
 
-double gp_log_marginal_likelihood(const GpTrainingData& d, const GpHyperparameters& h) {
-  check_shapes(d);
-  const Eigen::LLT<Eigen::MatrixXd> llt(covariance(d, h));
-  if (llt.info() != Eigen::Success) return -std::numeric_limits<double>::infinity();
-  const Eigen::VectorXd alpha = llt.solve(d.targets);
-  const double log_det = 2.0 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
-  const double n = static_cast<double>(d.targets.size());
-  return -0.5 * d.targets.dot(alpha) - 0.5 * log_det - 0.5 * n * std::log(2.0 * std::numbers::pi);
-}
+namespace {
 
-std::vector<double> gp_log_likelihood_gradient(const GpTrainingData& d, const GpHyperparameters& h) {
+struct Likelihood {
+  double value;                   // log p; -infinity when the covariance is not positive definite
+  std::vector<double> gradient;   // d log p / d log(parameter), when asked for
+};
+
+// One factorisation serves the value and the gradient: the search asks for both at each point.
+Likelihood likelihood(const GpTrainingData& d, const GpHyperparameters& h, bool with_gradient) {
   check_shapes(d);
   const Eigen::MatrixXd k = covariance(d, h);
   const Eigen::LLT<Eigen::MatrixXd> llt(k);
-  if (llt.info() != Eigen::Success) throw InputError("Gaussian process: the covariance is not positive definite");
+  if (llt.info() != Eigen::Success) return {-std::numeric_limits<double>::infinity(), {}};
+  const Eigen::VectorXd alpha = llt.solve(d.targets);
+  const double log_det = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
+  const double n = static_cast<double>(d.targets.size());
+  Likelihood out{-0.5 * d.targets.dot(alpha) - 0.5 * log_det - 0.5 * n * std::log(2.0 * std::numbers::pi), {}};
+  if (!with_gradient) return out;
   // d log p / du = tr((alpha alpha^T - K^-1) dK/du) / 2 for each log hyperparameter u.
   const auto m = d.inputs.rows();
-  const Eigen::VectorXd alpha = llt.solve(d.targets);
   const Eigen::MatrixXd w = alpha * alpha.transpose() - llt.solve(Eigen::MatrixXd::Identity(m, m));
   Eigen::MatrixXd signal = k;  // the kernel's part of K, without the noise on its diagonal
   signal.diagonal().array() -= d.noise_sd.array().square() + h.nugget_sd * h.nugget_sd;
   const size_t dims = h.length_scales.size();
-  std::vector<double> g(dims + 2, 0.0);
+  std::vector<double>& g = out.gradient;
+  g.assign(dims + 2, 0.0);
   for (size_t q = 0; q < dims; ++q) {
     const auto col = static_cast<Eigen::Index>(q);
     double trace = 0.0;
@@ -91,7 +94,19 @@ std::vector<double> gp_log_likelihood_gradient(const GpTrainingData& d, const Gp
   }
   g[dims] = 0.5 * 2.0 * (w.array() * signal.array()).sum();           // dK/dlog(signal) = 2 K_signal
   g[dims + 1] = 0.5 * 2.0 * h.nugget_sd * h.nugget_sd * w.trace();   // dK/dlog(nugget) = 2 nugget^2 I
-  return g;
+  return out;
+}
+
+}  // namespace
+
+double gp_log_marginal_likelihood(const GpTrainingData& d, const GpHyperparameters& h) {
+  return likelihood(d, h, false).value;
+}
+
+std::vector<double> gp_log_likelihood_gradient(const GpTrainingData& d, const GpHyperparameters& h) {
+  Likelihood l = likelihood(d, h, true);
+  if (!std::isfinite(l.value)) throw InputError("Gaussian process: the covariance is not positive definite");
+  return std::move(l.gradient);
 }
 
 GaussianProcess::GaussianProcess(GpTrainingData data, GpHyperparameters h) : data_(std::move(data)), h_(std::move(h)) {
@@ -130,17 +145,14 @@ GpHyperparameters fit_gp_hyperparameters(const GpTrainingData& data, const GpFit
 
   auto objective = [](unsigned count, const double* u, double* gradient, void* context) {
     const auto* c = static_cast<std::pair<const GpTrainingData*, size_t>*>(context);
-    const GpHyperparameters h = from_logs(std::vector<double>(u, u + count), c->second);
-    const double value = gp_log_marginal_likelihood(*c->first, h);
-    if (!std::isfinite(value)) {
+    const Likelihood l = likelihood(*c->first, from_logs(std::vector<double>(u, u + count), c->second), gradient);
+    if (!std::isfinite(l.value)) {
       if (gradient) std::fill(gradient, gradient + count, 0.0);
       return 1e300;
     }
-    if (gradient) {
-      const std::vector<double> g = gp_log_likelihood_gradient(*c->first, h);
-      for (unsigned k = 0; k < count; ++k) gradient[k] = -g[k];
-    }
-    return -value;
+    if (gradient)
+      for (unsigned k = 0; k < count; ++k) gradient[k] = -l.gradient[k];
+    return -l.value;
   };
   std::pair<const GpTrainingData*, size_t> context{&data, dims};
   std::mt19937_64 random(s.seed);
@@ -150,12 +162,13 @@ GpHyperparameters fit_gp_hyperparameters(const GpTrainingData& data, const GpFit
     std::vector<double> u(dims + 2);
     for (size_t k = 0; k < u.size(); ++k) {
       // Uniform draws by hand: std::uniform_real_distribution is not the same on every library.
+      // The first start draws too, and discards them, so that every later start keeps its draws.
       const double unit = static_cast<double>(random() >> 11) * 0x1.0p-53;
-      u[k] = start == 0 ? 0.5 * (lower[k] + upper[k]) : lower[k] + unit * (upper[k] - lower[k]);
+      u[k] = lower[k] + unit * (upper[k] - lower[k]);
     }
     if (start == 0) {
-      for (size_t k = 0; k < dims; ++k) u[k] = 0.0;  // unit length scales: the scaled inputs' span
-      u[dims] = 0.0;                                  // unit signal: the scaled targets' spread
+      std::fill(u.begin(), u.begin() + static_cast<std::ptrdiff_t>(dims), 0.0);  // unit length scales: the inputs' span
+      u[dims] = 0.0;                                                              // unit signal: the targets' spread
       u[dims + 1] = std::log(0.1);
     }
     nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(u.size()));
