@@ -1,13 +1,16 @@
 // The DEM correction on synthetic data with a known answer: it learns a map from the model's
-// v_c to the DEM's that the model does not have, answers only inside its training box, reads
-// back what it wrote, cross-validates each dataset with a correction trained on the others
-// alone, and verify judges it only on points it was not trained on, with its error counted in
-// its own standard deviations.
+// v_c to the DEM's that the model does not have, through the model's v_c where the design
+// cannot tell; it answers only inside its training box, reads back what it wrote,
+// cross-validates each dataset with a correction trained on the others alone, and verify
+// judges it only on points it was not trained on, with its error counted in its own standard
+// deviations.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <tuple>
 
 #include "calibrate/dem_correction.hpp"
 #include "calibrate/point_overrides.hpp"
@@ -75,6 +78,32 @@ TEST_CASE("dem correction: learns a map from the model's v_c to the DEM's that t
     CHECK(std::abs(v.v_c_m_s - truth) < std::abs(plain - truth) / 3.0);
     CHECK(std::abs(v.v_c_m_s - truth) < 3.0 * v.standard_deviation_m_s + 0.05e-3);
     CHECK(v.state == classify_flow(v.v_c_m_s));
+  }
+}
+
+TEST_CASE("dem correction: the model's v_c is an input, so it follows the model where the design cannot tell",
+          "[calibrate][correction]") {
+  // Each point's model v_c carries a seeded offset of up to 3 mm/s that no design quantity
+  // explains, and the "DEM" follows it (half the model plus 1 mm/s): a correction that read the
+  // design alone could not predict new points.
+  std::mt19937_64 random(21);
+  std::uniform_real_distribution<double> offset_mm_s(-3.0, 3.0);
+  auto model_at = [&](const Scenario& s) { return fake_model_m_s(s) + units::mm_to_m(offset_mm_s(random)); };
+  auto points = scatter("p", 40, 23);
+  std::vector<double> model;
+  for (auto& p : points) {
+    model.push_back(model_at(p.scenario));
+    p.velocity_m_s = 0.5 * model.back() + 1e-3;
+  }
+  const Model& m = find_model("layered");
+  const DemCorrection c = train_dem_correction(m.name(), "test", resolve_parameters(m, {}), points,
+                                               all_in("a", points.size()), model, GpFitSettings{});
+  for (const auto& [a, f, th] : {std::tuple{0.3, 45.0, 4.0}, std::tuple{0.45, 55.0, 6.0}, std::tuple{0.38, 40.0, 3.0}}) {
+    const DataPoint q = point("new", a, f, th);
+    const double v_model = model_at(q.scenario), truth = 0.5 * v_model + 1e-3;
+    const CorrectedVelocity v = corrected_velocity(c, q.scenario, v_model);
+    INFO("A " << a << " f " << f << " theta " << th << ": truth " << truth << " corrected " << v.v_c_m_s);
+    CHECK(std::abs(v.v_c_m_s - truth) < 0.3e-3);
   }
 }
 
