@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Remakes the shipped calibration and its verification from the DEM: the campaigns (resumed
 # from data/dem-cache, so nothing reruns when the cache is complete), the layered model's fit in
-# two stages, its DEM correction (trained on every DEM set but the last two held-out ones) and
+# two stages, its DEM correction (trained on every DEM set but the last held-out one) and
 # every model's verification on the held-out DEM runs. optimum-check is two optima and the paper's
 # design in the same cell (README, vibcon optimize); it is remade here and used by no fit.
 # Stage 1 fits the chains, the floor and the film to the 26 runs of data/campaigns/reference.toml
@@ -16,7 +16,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 vibcon=${1:-build}/cli/vibcon
 for c in reference reference-fins verification verification-late verification-blind verification-blind2 \
-  verification-blind3 verification-blind4 optimum-check; do
+  verification-blind3 verification-blind4 correction-train-a correction-train-b verification-blind5 optimum-check; do
   "$vibcon" campaign data/campaigns/$c.toml --cache data/dem-cache -o data/datasets/$c-dem.json -q
 done
 mkdir -p data/calibrations
@@ -31,13 +31,15 @@ mkdir -p data/calibrations
   --bounds film_fluidity=0:20 --bounds film_onset_lift=0:4 --bounds film_span_lift=0.1:5 \
   --bounds throw_onset_lift=0:4 --bounds throw_span_lift=0.1:5 --bounds throw_drift=0:1 \
   --bounds fin_grip_exponent=0:3 --starts 4 --global-evaluations 600 --max-periods 100 -o data/calibrations/layered.json
-# The correction learns from every DEM run but those of verification-blind3 and -blind4, which judge it.
+# The correction learns from every DEM run but those of verification-blind5, which judge it.
 "$vibcon" correct -m layered -d data/datasets/reference-dem.json -d data/datasets/reference-fins-dem.json \
   -d data/datasets/verification-dem.json -d data/datasets/verification-late-dem.json \
   -d data/datasets/verification-blind-dem.json -d data/datasets/verification-blind2-dem.json \
+  -d data/datasets/verification-blind3-dem.json -d data/datasets/verification-blind4-dem.json \
+  -d data/datasets/correction-train-a-dem.json -d data/datasets/correction-train-b-dem.json \
   -o data/calibrations/layered-dem-correction.json | tee data/calibrations/layered-dem-correction.txt
 "$vibcon" verify -d data/datasets/verification-dem.json -d data/datasets/verification-late-dem.json \
   -d data/datasets/verification-blind-dem.json -d data/datasets/verification-blind2-dem.json \
   -d data/datasets/verification-blind3-dem.json -d data/datasets/verification-blind4-dem.json \
-  --gamma-bands 4 --plot data/calibrations/verify-parity \
+  -d data/datasets/verification-blind5-dem.json --gamma-bands 4 --plot data/calibrations/verify-parity \
   --json data/calibrations/verify.json | tee data/calibrations/verify.txt

@@ -214,6 +214,9 @@ TEST_CASE("the embedded engine's cache keys are those of the shipped reference c
                                     std::pair{"data/campaigns/verification-blind2.toml", size_t{16}},
                                     std::pair{"data/campaigns/verification-blind3.toml", size_t{20}},
                                     std::pair{"data/campaigns/verification-blind4.toml", size_t{20}},
+                                    std::pair{"data/campaigns/verification-blind5.toml", size_t{24}},
+                                    std::pair{"data/campaigns/correction-train-a.toml", size_t{45}},
+                                    std::pair{"data/campaigns/correction-train-b.toml", size_t{45}},
                                     std::pair{"data/campaigns/optimum-check.toml", size_t{3}},
                                     std::pair{"data/campaigns/replicates.toml", size_t{14}}}) {
     const CampaignDesign d = read_campaign(file);
