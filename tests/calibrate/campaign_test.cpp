@@ -217,7 +217,8 @@ TEST_CASE("the embedded engine's cache keys are those of the shipped reference c
                                     std::pair{"data/campaigns/verification-blind5.toml", size_t{24}},
                                     std::pair{"data/campaigns/correction-train-a.toml", size_t{45}},
                                     std::pair{"data/campaigns/correction-train-b.toml", size_t{45}},
-                                    std::pair{"data/campaigns/optimum-check.toml", size_t{3}},
+                                    std::pair{"data/campaigns/verification-blind5-replicates.toml", size_t{24}},
+                                    std::pair{"data/campaigns/optimum-check.toml", size_t{4}},
                                     std::pair{"data/campaigns/replicates.toml", size_t{14}}}) {
     const CampaignDesign d = read_campaign(file);
     REQUIRE(d.points.size() == count);
