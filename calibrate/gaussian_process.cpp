@@ -145,7 +145,7 @@ GpHyperparameters fit_gp_hyperparameters(const GpTrainingData& data, const GpFit
 
   auto objective = [](unsigned count, const double* u, double* gradient, void* context) {
     const auto* c = static_cast<std::pair<const GpTrainingData*, size_t>*>(context);
-    const Likelihood l = likelihood(*c->first, from_logs(std::vector<double>(u, u + count), c->second), gradient);
+    const Likelihood l = likelihood(*c->first, from_logs(std::vector<double>(u, u + count), c->second), gradient != nullptr);
     if (!std::isfinite(l.value)) {
       if (gradient) std::fill(gradient, gradient + count, 0.0);
       return 1e300;

@@ -2,8 +2,8 @@
 # Remakes the shipped calibration and its verification from the DEM: the campaigns (resumed
 # from data/dem-cache, so nothing reruns when the cache is complete), the layered model's fit in
 # two stages, its DEM correction (trained on every DEM set but the last held-out one) and
-# every model's verification on the held-out DEM runs. optimum-check is two optima and the paper's
-# design in the same cell (README, vibcon optimize); it is remade here and used by no fit.
+# every model's verification on the held-out DEM runs. optimum-check is the optimisers' optima and
+# the paper's design in the same cell (README, vibcon optimize); it is remade here and used by no fit.
 # Stage 1 fits the chains, the floor and the film to the 26 runs of data/campaigns/reference.toml
 # (Gamma tan(beta) below 2.5, where the DEM hardly shows the gentle faces' throw, but at three
 # points). Stage 2 holds those chain and floor values and fits the film, the throw and the fins'
