@@ -7,10 +7,12 @@ add_library(vibcon_core
   environment.cpp
   fin_profile.cpp
   input_error.cpp
+  json_difference.cpp
   material.cpp
   metrics.cpp
   progress.cpp
   provenance.cpp
+  run_cache_directory.cpp
   scenario.cpp
   scenario_io.cpp
   text_file.cpp

@@ -1,6 +1,7 @@
 vibcon_add_test_suite(core_tests
   calibrated_range_test.cpp
   fin_profile_test.cpp
+  json_difference_test.cpp
   metrics_test.cpp
   scenario_io_test.cpp
   trough_mesh_test.cpp
