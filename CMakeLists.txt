@@ -60,4 +60,5 @@ if(VIBCON_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vibcon)
+# Datasets, manifests, calibrations and presets only: a run cache left in data/ is never shipped.
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vibcon PATTERN "dem-cache" EXCLUDE)

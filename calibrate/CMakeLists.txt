@@ -2,6 +2,8 @@
 add_library(vibcon_calibrate
   calibration_file.cpp
   campaign.cpp
+  run_key.cpp
+  run_manifest.cpp
   campaign_design.cpp
   dataset.cpp
   dem_correction.cpp

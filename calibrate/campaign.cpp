@@ -3,9 +3,10 @@
 
 #include <filesystem>
 
-#include "core/text_hash.hpp"
+#include "calibrate/run_key.hpp"
 #include "core/input_error.hpp"
 #include "core/provenance.hpp"
+#include "core/run_cache_directory.hpp"
 #include "core/scenario_io.hpp"
 #include "core/text_file.hpp"
 #include "core/units.hpp"
@@ -28,24 +29,7 @@ const char* run_status_name(RunStatus s) {
 }
 
 std::string cache_key(const CampaignDesign& design, const CampaignPoint& point, const DemEngine& engine) {
-  const dem::RunOptions& o = design.run;
-  // Threads (and MPI ranks) are left out: the DEM promises the same result for any thread count
-  // only within a build, but a cache made with 1 thread is as good a measurement as one made
-  // with 2.
-  nlohmann::json key = {{"scenario_hash", scenario_hash(point.scenario)},
-                        {"dem_settings", dem::settings_to_json(design.settings)},
-                        {"duration_s", o.duration_s},
-                        {"output_interval_s", o.output_interval_s},
-                        {"seed", o.seed},
-                        {"engine_version", vibcon_version()}};
-  // The embedded engine's keys stay those of the caches made before there was a second engine
-  // (data/dem-cache/); any other engine adds its name and version, so two engines never share
-  // an entry and a new LIGGGHTS reruns its points.
-  if (engine.name != embedded_engine_name) {
-    key["engine"] = engine.name;
-    key["engine_program_version"] = engine.version;
-  }
-  return text_hash_hex(key.dump());
+  return run_key(point.scenario, design.settings, design.run, engine);
 }
 
 DataPoint point_from_result(const CampaignPoint& p, const nlohmann::json& r) {
@@ -85,10 +69,9 @@ void share_settled_state(const fs::path& from, const fs::path& shared) {
 
 CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSettings& settings,
                              const DemEngine& engine) {
-  if (settings.cache_dir.empty()) throw InputError("--cache: must be given");
   if (design.points.empty()) throw InputError(design.path + ": the design is empty");
   for (const CampaignPoint& p : design.points) check_point_for_engine(engine.name, p.id, p.scenario, design.settings, design.run);
-  const fs::path cache(settings.cache_dir);
+  const fs::path cache(run_cache_directory_or_default(settings.cache_dir));
   fs::create_directories(cache / "settled");
 
   CampaignOutcome out;
@@ -150,7 +133,6 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
   }
   nlohmann::json prov = provenance(design.base, design.run.seed);
   prov["campaign"] = design.path;
-  prov["cache"] = settings.cache_dir;
   prov["dem_settings"] = dem::settings_to_json(design.settings);
   prov["duration_s"] = design.run.duration_s;
   prov["engine"] = engine.name;

@@ -1,6 +1,6 @@
 // Running a campaign: every point of the design through a DEM engine (dem_engine.hpp), each
 // run cached in its own folder under the cache directory, named by a hash of its scenario, DEM
-// settings, run options and engine (name and version). Restarting a campaign redoes no finished run (its result.json is read
+// settings, run options and engine (name and physics version; calibrate/run_key.hpp). Restarting a campaign redoes no finished run (its result.json is read
 // back), resumes the run that was in progress from its checkpoint, and leaves recorded failures
 // alone unless asked to retry them. Settled beds are shared: runs that differ only in the drive
 // start from the same settled state. A run that blows up is recorded as failed with its
@@ -30,7 +30,7 @@ struct RunRecord {
 };
 
 struct CampaignSettings {
-  std::string cache_dir;
+  std::string cache_dir;  // empty: the user's run cache (core/run_cache_directory.hpp)
   bool retry_failed = false;
   bool cached_only = false;  // run nothing: the dataset of the runs finished so far
   bool quiet = false;

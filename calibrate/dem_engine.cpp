@@ -5,6 +5,7 @@
 #include "core/provenance.hpp"
 #include "core/text_hash.hpp"
 #include "dem/liggghts/case.hpp"
+#include "dem/physics_version.hpp"
 #include "dem/liggghts/folder_run.hpp"
 #include "dem/liggghts/runner.hpp"
 
@@ -20,7 +21,7 @@ void check_engine_name(const std::string& name) {
 DemEngine embedded_engine(DemRunner runner) {
   DemEngine e;
   e.name = embedded_engine_name;
-  e.version = vibcon_version();
+  e.version = dem::physics_version;
   e.run = runner ? std::move(runner)
                  : [](const Scenario& s, const dem::DemSettings& d, const dem::RunOptions& o) { return dem::run_dem(s, d, o); };
   e.settled_state = dem::settled_file;

@@ -1,5 +1,6 @@
 # cli: the one `vibcon` executable; thin, every command calls the libraries.
 add_executable(vibcon
+  cache_command.cpp
   calibrate_command.cpp
   campaign_command.cpp
   compare_command.cpp

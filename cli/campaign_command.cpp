@@ -1,15 +1,17 @@
 // `vibcon campaign`: a DEM engine (embedded, or LIGGGHTS with --engine liggghts) over a design
 // of experiments from a campaign file, each run cached (restarts redo nothing finished and
 // resume the run in progress), progress with an ETA over the whole campaign, failed runs
-// recorded; writes the dataset JSON.
+// recorded; writes the dataset JSON and, when asked, the run manifest behind it.
 #include <cstdio>
 #include <memory>
 #include <optional>
 
 #include "calibrate/campaign.hpp"
+#include "calibrate/run_manifest.hpp"
 #include "cli/commands.hpp"
 #include "core/input_error.hpp"
 #include "core/progress.hpp"
+#include "core/run_cache_directory.hpp"
 #include "core/text_file.hpp"
 #include "core/units.hpp"
 
@@ -21,6 +23,7 @@ struct CampaignOptionsCli {
   std::string campaign_path;
   std::string cache_dir;
   std::string output;
+  std::string manifest;  // empty: none written
   bool retry_failed = false;
   bool cached_only = false;
   bool quiet = false;
@@ -46,6 +49,7 @@ void run(const CampaignOptionsCli& o) {
   for (const auto& p : design.points)
     calibrate::check_point_for_engine(o.engine, p.id, p.scenario, design.settings, design.run);
   if (!o.list) require_writable_output("--output", o.output);
+  if (!o.list && !o.manifest.empty()) require_writable_output("--manifest", o.manifest);
   const calibrate::DemEngine engine = o.engine == calibrate::liggghts_engine_name
                                           ? calibrate::liggghts_engine(o.ranks.value_or(2))
                                           : calibrate::embedded_engine();
@@ -57,7 +61,7 @@ void run(const CampaignOptionsCli& o) {
   }
   if (!o.quiet) std::printf("vibcon campaign: %zu points, engine %s %s\n", design.points.size(), engine.name.c_str(), engine.version.c_str());
   calibrate::CampaignSettings cs;
-  cs.cache_dir = o.cache_dir;
+  cs.cache_dir = run_cache_directory_or_default(o.cache_dir);
   cs.retry_failed = o.retry_failed;
   cs.cached_only = o.cached_only;
   Progress progress(static_cast<double>(design.points.size()), "runs", o.quiet);
@@ -69,13 +73,19 @@ void run(const CampaignOptionsCli& o) {
                  r.message.empty() ? "" : ("  " + r.message).c_str());
     std::fflush(stdout);
   };
-  const auto out = calibrate::run_campaign(design, cs, engine);
+  auto out = calibrate::run_campaign(design, cs, engine);
   progress.finish();
+  if (!o.manifest.empty()) out.dataset.provenance["manifest"] = o.manifest;
   // A dataset remade from the same runs keeps its file: a new timestamp and commit in the
   // provenance alone would show as a change to data under version control.
   const nlohmann::json dataset = calibrate::dataset_to_json(out.dataset);
   const bool unchanged = calibrate::dataset_file_holds(o.output, dataset);
   if (!unchanged) write_file_atomically(o.output, dataset.dump(2) + "\n");
+  if (!o.manifest.empty()) {
+    const calibrate::RunManifest m = calibrate::make_run_manifest(design, out, engine, cs.cache_dir, o.output);
+    if (!calibrate::manifest_file_holds(o.manifest, m))
+      write_file_atomically(o.manifest, calibrate::manifest_to_json(m).dump(2) + "\n");
+  }
   if (o.quiet) return;
   std::printf("vibcon campaign: %zu runs, %zu measured, %zu failed, %zu not run yet; dataset %s%s\n", out.runs.size(),
               out.dataset.points.size(), out.dataset.failed.size(),
@@ -90,7 +100,10 @@ void register_campaign_command(CLI::App& app) {
   auto o = std::make_shared<CampaignOptionsCli>();
   CLI::App* cmd = app.add_subcommand("campaign", "Run a DEM engine over a design of experiments (cached, resumable) and write the dataset");
   cmd->add_option("campaign", o->campaign_path, "Campaign file (TOML; see the README, Calibration and verification)")->required();
-  cmd->add_option("--cache", o->cache_dir, "Run cache folder: one subfolder per run, named by its hash")->required();
+  cmd->add_option("--cache", o->cache_dir,
+                  "Run cache folder: one subfolder per run, named by its key (default $VIBCON_CACHE_DIR, "
+                  "else $XDG_CACHE_HOME/vibcon/dem-runs, else ~/.cache/vibcon/dem-runs)");
+  cmd->add_option("--manifest", o->manifest, "Run manifest JSON to write beside the dataset (docs/data-and-caches.md)");
   cmd->add_option("-o,--output", o->output, "Dataset JSON to write")->required();
   cmd->add_flag("--retry-failed", o->retry_failed, "Run again the points that failed before");
   cmd->add_flag("--cached-only", o->cached_only, "Run nothing: write the dataset of the runs finished so far");

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   vibcon::cli::register_calibrate_command(app);
   vibcon::cli::register_verify_command(app);
   vibcon::cli::register_correct_command(app);
+  vibcon::cli::register_cache_command(app);
 
   try {
     app.parse(argc, argv);

@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# Remakes the shipped calibration and its verification from the DEM: the campaigns (resumed
-# from data/dem-cache, so nothing reruns when the cache is complete), the layered model's fit in
-# two stages, its DEM correction (trained on every DEM set but the last held-out one) and
-# every model's verification on the held-out DEM runs. optimum-check is the optimisers' optima and
-# the paper's design in the same cell (README, vibcon optimize); it is remade here and used by no fit.
+# Remakes the shipped calibration and its verification from the committed DEM datasets: the
+# layered model's fit in two stages, its DEM correction (trained on every DEM set but the last
+# held-out one) and every model's verification on the held-out DEM runs. optimum-check is the
+# optimisers' optima and the paper's design in the same cell (README, vibcon optimize); no fit
+# uses it.
+# With --campaigns it first remakes every dataset and its run manifest from the DEM, through
+# the run cache (`vibcon cache path`): finished runs are read back, a run in progress resumes,
+# and an empty cache reruns every campaign (320 runs, 4.8 h of DEM on 2 cores; `vibcon cache check
+# data/manifests/*.json` says how much of it is there).
 # Stage 1 fits the chains, the floor and the film to the 26 runs of data/campaigns/reference.toml
 # (Gamma tan(beta) below 2.5, where the DEM hardly shows the gentle faces' throw, but at three
 # points). Stage 2 holds those chain and floor values and fits the film, the throw and the fins'
@@ -11,14 +15,23 @@
 # the parameters at once ends at a higher cost, even with three times the effort (README,
 # Calibration and verification).
 # The DEM replicates (data/campaigns/replicates.toml) are not part of it: bench/dem/replicates.sh.
-# Usage: scripts/calibrate.sh [build-dir]
+# Usage: scripts/calibrate.sh [build-dir] [--campaigns]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-vibcon=${1:-build}/cli/vibcon
-for c in reference reference-fins verification verification-late verification-blind verification-blind2 \
-  verification-blind3 verification-blind4 correction-train-a correction-train-b verification-blind5 optimum-check; do
-  "$vibcon" campaign data/campaigns/$c.toml --cache data/dem-cache -o data/datasets/$c-dem.json -q
+build=build campaigns=0
+for a in "$@"; do
+  case $a in
+    --campaigns) campaigns=1 ;;
+    *) build=$a ;;
+  esac
 done
+vibcon=$build/cli/vibcon
+if [ "$campaigns" = 1 ]; then
+  for c in reference reference-fins verification verification-late verification-blind verification-blind2 \
+    verification-blind3 verification-blind4 correction-train-a correction-train-b verification-blind5 optimum-check; do
+    "$vibcon" campaign data/campaigns/$c.toml -o data/datasets/$c-dem.json --manifest data/manifests/$c.json -q
+  done
+fi
 mkdir -p data/calibrations
 "$vibcon" calibrate -m layered -d data/datasets/reference-dem.json \
   --free tip_shear_friction,wall_friction_factor,bulk_friction,floor_drag_hz,film_fluidity,film_onset_lift,film_span_lift \

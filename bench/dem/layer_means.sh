@@ -3,7 +3,7 @@
 # thirds (the DEM's v_p, v_p_bottom/middle/top columns) over the measured window of every
 # finished run of a campaign: how the bed moves at depth, which v_c alone does not say.
 # Usage: bench/dem/layer_means.sh VIBCON CAMPAIGN CACHE
-#   e.g. bench/dem/layer_means.sh build/cli/vibcon data/campaigns/reference.toml data/dem-cache
+#   e.g. bench/dem/layer_means.sh build/cli/vibcon data/campaigns/reference.toml "$(build/cli/vibcon cache path)"
 set -euo pipefail
 vibcon=$1 campaign=$2 cache=$3
 printf '%-14s %8s %8s %8s %8s  (mm/s)\n' point bed bottom middle top

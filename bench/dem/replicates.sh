@@ -7,7 +7,7 @@
 # points of the first campaign that the second does not have, or not yet run, are left out.
 # Usage: bench/dem/replicates.sh VIBCON FIRST_CAMPAIGN SECOND_CAMPAIGN CACHE
 #   e.g. bench/dem/replicates.sh build/cli/vibcon data/campaigns/verification.toml \
-#          data/campaigns/replicates.toml data/dem-cache
+#          data/campaigns/replicates.toml "$(build/cli/vibcon cache path)"
 set -euo pipefail
 vibcon=$1 first=$2 second=$3 cache=$4
 list() {  # id, v_c [mm/s] and state of every finished run, keyed by its overrides

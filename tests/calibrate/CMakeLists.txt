@@ -6,5 +6,6 @@ vibcon_add_test_suite(calibrate_tests
   fit_test.cpp
   gaussian_process_test.cpp
   objective_test.cpp
+  run_manifest_test.cpp
   verify_test.cpp
   LIBS vibcon_calibrate)

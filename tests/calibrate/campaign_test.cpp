@@ -203,32 +203,6 @@ TEST_CASE("two engines, or two LIGGGHTS versions, never share a cache entry", "[
   CHECK(cache_key(d, d.points[0], other) != liggghts);
 }
 
-TEST_CASE("the embedded engine's cache keys are those of the shipped reference cache", "[calibrate][campaign]") {
-  // Adding engines must not orphan data/dem-cache/: every point of the shipped campaigns
-  // still finds its finished run there.
-  for (const auto& [file, count] : {std::pair{"data/campaigns/reference.toml", size_t{26}},
-                                    std::pair{"data/campaigns/reference-fins.toml", size_t{20}},
-                                    std::pair{"data/campaigns/verification.toml", size_t{40}},
-                                    std::pair{"data/campaigns/verification-late.toml", size_t{10}},
-                                    std::pair{"data/campaigns/verification-blind.toml", size_t{12}},
-                                    std::pair{"data/campaigns/verification-blind2.toml", size_t{16}},
-                                    std::pair{"data/campaigns/verification-blind3.toml", size_t{20}},
-                                    std::pair{"data/campaigns/verification-blind4.toml", size_t{20}},
-                                    std::pair{"data/campaigns/verification-blind5.toml", size_t{24}},
-                                    std::pair{"data/campaigns/correction-train-a.toml", size_t{45}},
-                                    std::pair{"data/campaigns/correction-train-b.toml", size_t{45}},
-                                    std::pair{"data/campaigns/verification-blind5-replicates.toml", size_t{24}},
-                                    std::pair{"data/campaigns/optimum-check.toml", size_t{4}},
-                                    std::pair{"data/campaigns/replicates.toml", size_t{14}}}) {
-    const CampaignDesign d = read_campaign(file);
-    REQUIRE(d.points.size() == count);
-    for (const CampaignPoint& p : d.points) {
-      INFO(file << ": " << p.id);
-      CHECK(fs::exists(fs::path("data/dem-cache") / cache_key(d, p, embedded_engine()) / "result.json"));
-    }
-  }
-}
-
 TEST_CASE("runs that differ only in the drive start from the first one's settled bed, file or folder",
           "[calibrate][campaign]") {
   for (const bool folder : {false, true}) {

@@ -7,6 +7,7 @@
 
 #include "calibrate/dataset.hpp"
 #include "core/data_paths.hpp"
+#include "dem/physics_version.hpp"
 #include "core/input_error.hpp"
 #include "core/scenario_io.hpp"
 #include "core/text_file.hpp"
@@ -81,8 +82,9 @@ TEST_CASE("the DEM engine of a dataset comes from its provenance", "[calibrate][
   // A campaign's dataset made before engines were recorded.
   j["provenance"] = {{"campaign", "c.toml"}};
   CHECK(dataset_dem_engine(parse_dataset(j, "mem")) == "embedded");
-  // The shipped reference dataset names the embedded engine and its version.
-  CHECK(dataset_dem_engine(read_dataset(data_file("datasets/reference-dem.json").string())) == "embedded 0.1.0");
+  // The shipped reference dataset names the embedded engine and its physics version.
+  CHECK(dataset_dem_engine(read_dataset(data_file("datasets/reference-dem.json").string())) ==
+        std::string("embedded ") + dem::physics_version);
   j["provenance"] = {{"campaign", "c.toml"}, {"engine", "liggghts"}, {"engine_version", "LIGGGHTS-PUBLIC 3.8.0"}};
   CHECK(dataset_dem_engine(parse_dataset(j, "mem")) == "liggghts LIGGGHTS-PUBLIC 3.8.0");
 }

@@ -8,6 +8,10 @@ add_test(NAME cli_calibrate_bad_input_exits_2_and_writes_nothing
 set_tests_properties(cli_bad_input_exits_2_and_writes_nothing cli_predict_and_sweep_outputs
   cli_calibrate_bad_input_exits_2_and_writes_nothing
   PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+add_test(NAME cli_run_cache_check_and_rebuild_from_manifest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cache.sh $<TARGET_FILE:vibcon>)
+set_tests_properties(cli_run_cache_check_and_rebuild_from_manifest
+  PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_test(NAME cli_install_finds_its_data
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli_liggghts_engine_options_and_failures
