@@ -5,6 +5,7 @@ vibcon_add_test_suite(calibrate_tests
   dem_correction_test.cpp
   fit_test.cpp
   gaussian_process_test.cpp
+  golden_predictions_test.cpp
   objective_test.cpp
   run_manifest_test.cpp
   verify_test.cpp
