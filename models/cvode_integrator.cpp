@@ -137,6 +137,31 @@ CvodeIntegrator::Step CvodeIntegrator::advance(double t_target, double t_stop, d
   return step;
 }
 
+CvodeIntegrator::Step CvodeIntegrator::advance_one_step(double t_stop, double* y) {
+  Impl& s = *impl_;
+  check(CVodeSetStopTime(s.mem, t_stop), "CVodeSetStopTime", s.last_error);
+  Step step;
+  const int flag = CVode(s.mem, t_stop, s.y, &step.t, CV_ONE_STEP);
+  check(flag, "CVode", s.last_error);
+  for (int i = 0; i < s.n; ++i) y[i] = NV_Ith_S(s.y, i);
+  if (flag == CV_ROOT_RETURN) {
+    step.root = true;
+    step.fired.assign(s.n_roots, 0);
+    check(CVodeGetRootInfo(s.mem, step.fired.data()), "CVodeGetRootInfo");
+  }
+  return step;
+}
+
+void CvodeIntegrator::interpolate(double t, double* y) const {
+  Impl& s = *impl_;
+  N_Vector out = N_VClone(s.y);
+  if (!out) throw std::runtime_error("CVODE N_VClone failed");
+  const int flag = CVodeGetDky(s.mem, t, 0, out);
+  for (int i = 0; i < s.n; ++i) y[i] = NV_Ith_S(out, i);
+  N_VDestroy(out);
+  check(flag, "CVodeGetDky", s.last_error);
+}
+
 long CvodeIntegrator::steps_taken() const {
   long n = 0;
   CVodeGetNumSteps(impl_->mem, &n);

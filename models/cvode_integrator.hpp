@@ -37,6 +37,12 @@ class CvodeIntegrator {
   };
   // Integrates toward t_target (never past t_stop); y receives the state reached.
   Step advance(double t_target, double t_stop, double* y);
+  // One internal step (never past t_stop); y receives the state reached. Output taken between
+  // steps with interpolate() leaves the steps, and so the answer, exactly as they are: asking
+  // for a trajectory must not change what is computed.
+  Step advance_one_step(double t_stop, double* y);
+  // The state at t within the last step (CVODE's interpolating polynomial).
+  void interpolate(double t, double* y) const;
 
   // Steps over all phases since construction.
   long steps_taken() const;

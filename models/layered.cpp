@@ -357,8 +357,9 @@ void LayeredSimulation::handle(const CvodeIntegrator::Step& step) {
 Prediction LayeredSimulation::run() {
   const double T = d_.period_s(), w = d_.omega();
   // Samples per period for the fundamental of v_p (lags, amplitudes): 32 resolve it to well
-  // under a degree; a recorded trajectory uses the caller's resolution.
-  const int M = o_.record_trajectory ? std::max(o_.samples_per_period, 16) : 32;
+  // under a degree. The integration stops at them, so a recorded trajectory is taken on the
+  // same grid: a finer one for the trajectory alone would move the answer.
+  constexpr int M = layered_samples_per_period;
   const double dt = T / M;
   std::vector<std::vector<double>> disp(n_);  // per layer, per period
   std::vector<double> floor_stick;

@@ -14,6 +14,9 @@
 
 namespace vibcon {
 
+// The layered model's time grid (samples per period), which its trajectory is recorded on.
+inline constexpr int layered_samples_per_period = 32;
+
 class LayeredModel : public Model {
  public:
   std::string name() const override { return "layered"; }

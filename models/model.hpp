@@ -30,7 +30,7 @@ struct PredictOptions {
   int max_periods = 400;                   // cap when no periodic steady state is reached
   int min_periods = 4;                     // warm-up before the steady-state test
   bool record_trajectory = false;
-  int samples_per_period = 100;            // for the trajectory
+  int samples_per_period = 100;            // for the trajectory (the layered model: its own grid)
   int trajectory_periods = 3;              // last periods kept in the trajectory
 };
 

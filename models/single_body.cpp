@@ -6,6 +6,7 @@
 #include "models/single_body.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <stdexcept>
@@ -84,6 +85,16 @@ class Simulation {
     start_phase(step.t);
   }
   Eigen::Vector2d position() const { return body_.position(); }
+  // The trajectory row at time t inside the step just taken (which ended at t_step).
+  std::vector<double> sample_row(double t, double t_step) {
+    std::array<double, FinBody::state_size> now;
+    std::copy(body_.state(), body_.state() + FinBody::state_size, now.begin());
+    if (t < t_step) cvode_.interpolate(t, body_.state());
+    const Eigen::Vector2d p = position(), v = velocity();
+    std::copy(now.begin(), now.end(), body_.state());
+    return {t, drive_.x(t) * 1e3, drive_.x_velocity(t) * 1e3, p.x() * 1e3, p.y() * 1e3,
+            v.x() * 1e3, v.y() * 1e3, static_cast<double>(body_.mode())};
+  }
   Eigen::Vector2d velocity() const { return body_.velocity(); }
 
   const Scenario& scenario_;
@@ -172,32 +183,23 @@ Prediction Simulation::run() {
     const double x0 = position().x();
     double stuck = 0.0;
     std::vector<std::vector<double>> period_samples;
+    int sample_index = 0;
     double next_sample = n * T;
+    // One internal step at a time: the trajectory is read off CVODE's interpolant between
+    // steps, so recording it leaves the computation exactly as it is without it.
     while (t_ < t_end) {
-      const bool sampling = options_.record_trajectory;
-      const double target = sampling ? std::min(next_sample, t_end) : t_end;
       const double t_before = t_;
       const bool at_rest_before = body_.at_rest();
-      CvodeIntegrator::Step step;
-      if (target > t_) {
-        step = cvode_.advance(target, t_end, body_.state());
-      } else {
-        step.t = t_;  // a sample exactly at the current time
-      }
+      const CvodeIntegrator::Step step = cvode_.advance_one_step(t_end, body_.state());
       if (at_rest_before) stuck += step.t - t_before;
+      if (options_.record_trajectory) {
+        for (; next_sample <= step.t; next_sample = n * T + (++sample_index) * dt_sample) {
+          if (sample_index >= options_.samples_per_period) break;
+          period_samples.push_back(sample_row(next_sample, step.t));
+        }
+      }
       t_ = step.t;
-      if (step.root) {
-        handle_roots(step);
-        continue;
-      }
-      if (sampling && t_ >= next_sample) {
-        const Eigen::Vector2d p = position(), v = velocity();
-        period_samples.push_back({t_, drive_.x(t_) * 1e3, drive_.x_velocity(t_) * 1e3, p.x() * 1e3,
-                                  p.y() * 1e3, v.x() * 1e3, v.y() * 1e3,
-                                  static_cast<double>(body_.mode())});
-        next_sample += dt_sample;
-        if (next_sample > t_end - 0.5 * dt_sample) next_sample = t_end + dt_sample;
-      }
+      if (step.root) handle_roots(step);
     }
     displacement.push_back(position().x() - x0);
     stick_time.push_back(stuck);

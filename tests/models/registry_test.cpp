@@ -47,3 +47,33 @@ TEST_CASE("every model: State 1 far below onset and no drift on a smooth level f
 TEST_CASE("unknown model names list the known ones") {
   CHECK_THROWS_WITH(find_model("singlebody"), Catch::Matchers::Contains("single-body"));
 }
+
+TEST_CASE("every model: recording a trajectory leaves the answer bit for bit as it is") {
+  // Chaotic and periodic points on Earth, the Moon and Mars: where the body bounces, any
+  // change in the integration (an extra stop for an output sample) shows at once.
+  struct Point {
+    double amplitude_mm, frequency_hz, gravity_m_s2;
+  };
+  const Point points[] = {{0.4, 40.0, 9.8}, {0.4, 40.0, 1.62}, {1.0, 40.0, 3.71}, {0.8, 35.0, 9.8},
+                          {0.6, 65.0, 9.8}, {0.2, 70.0, 9.8}};
+  for (const auto& m : all_models()) {
+    for (const Point& pt : points) {
+      INFO(m->name() << " at A " << pt.amplitude_mm << " mm, f " << pt.frequency_hz << " Hz, g " << pt.gravity_m_s2);
+      Scenario s = test::at(pt.amplitude_mm, pt.frequency_hz);
+      s.environment.gravity_m_s2 = pt.gravity_m_s2;
+      PredictOptions plain;
+      PredictOptions recorded;
+      recorded.record_trajectory = true;
+      const Prediction a = m->predict(s, {}, plain);
+      const Prediction b = m->predict(s, {}, recorded);
+      CHECK(a.trajectory.rows.empty());
+      CHECK_FALSE(b.trajectory.rows.empty());
+      CHECK(a.conveying_velocity_m_s == b.conveying_velocity_m_s);
+      CHECK(a.standard_error_m_s == b.standard_error_m_s);
+      CHECK(a.periods_simulated == b.periods_simulated);
+      CHECK(a.steady == b.steady);
+      CHECK(a.state == b.state);
+      CHECK(a.extra == b.extra);
+    }
+  }
+}
