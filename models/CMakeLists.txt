@@ -10,6 +10,7 @@ add_library(vibcon_models
   oblique.cpp
   registry.cpp
   single_body.cpp
+  steady_state.cpp
   sweep.cpp)
 target_link_libraries(vibcon_models PUBLIC vibcon_core
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared OpenMP::OpenMP_CXX)

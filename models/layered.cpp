@@ -35,6 +35,7 @@
 #include "models/fin_grip.hpp"
 #include "models/gentle_throw.hpp"
 #include "models/single_body.hpp"
+#include "models/steady_state.hpp"
 
 namespace vibcon {
 
@@ -408,8 +409,8 @@ Prediction LayeredSimulation::run() {
   }
   start_phase(0.0);
   ends.push_back(snapshot());
-  int multiple = 0;
-  for (int p = 0; p < o_.max_periods && multiple == 0; ++p) {
+  SteadyStateDetector detector(o_, T);
+  for (int p = 0;; ++p) {
     const double t_end = (p + 1) * T;
     std::vector<double> x0(n_);
     for (int k = 0; k < n_; ++k) x0[k] = k == 0 ? floor_x() : y_[ix(k)];
@@ -454,37 +455,31 @@ Prediction LayeredSimulation::run() {
     }
     ends.push_back(snapshot());
     const int done = p + 1;
-    if (done < o_.min_periods) continue;
-    for (int m = 1; m <= 4 && multiple == 0; ++m)
-      if (done >= m + o_.min_periods - 1 && same(ends[done], ends[done - m])) multiple = m;
+    double moved = 0.0;  // of the bed's mass centre (equal masses)
+    for (int k = 0; k < n_; ++k) moved += disp[k][p] / n_;
+    if (detector.add_period(moved, [&](int m) { return same(ends[done], ends[done - m]); })) break;
   }
 
-  const int periods = static_cast<int>(floor_stick.size());
-  const int window = multiple > 0 ? multiple : periods - periods / 2;
+  const int periods = detector.periods();
+  const SteadyWindow win = detector.window();
+  const int multiple = detector.multiple();
+  const int window = win.end - win.begin;
   Prediction pred;
   pred.periods_simulated = periods;
-  pred.steady = multiple > 0;
+  pred.steady = detector.steady();
   pred.steady_period_multiple = multiple;
   double weighted = 0.0, stick = 0.0;
   std::vector<double> vc(n_);
   for (int k = 0; k < n_; ++k) {
-    for (int i = periods - window; i < periods; ++i) vc[k] += disp[k][i];
+    for (int i = win.begin; i < win.end; ++i) vc[k] += disp[k][i];
     vc[k] /= window * T;
     weighted += vc[k] / n_;  // equal masses
   }
-  for (int i = periods - window; i < periods; ++i) stick += floor_stick[i];
+  for (int i = win.begin; i < win.end; ++i) stick += floor_stick[i];
   pred.stick_fraction = stick / window;
   pred.conveying_velocity_m_s = weighted;
-  if (multiple == 0) {
-    double var = 0.0;
-    for (int i = periods - window; i < periods; ++i) {
-      double v = 0.0;
-      for (int k = 0; k < n_; ++k) v += disp[k][i] / (n_ * T);
-      var += (v - weighted) * (v - weighted);
-    }
-    pred.period_spread_m_s = window > 1 ? std::sqrt(var / (window - 1)) : 0.0;
-    pred.standard_error_m_s = pred.period_spread_m_s / std::sqrt(static_cast<double>(window));
-  }
+  pred.period_spread_m_s = win.spread_m / T;
+  pred.standard_error_m_s = win.standard_error_m / T;
   // The fins' grip (models/fin_grip) scales the chains' period means; the fluidised film's
   // steady flow on them (models/film_flow) adds a constant per layer; the gentle faces' throw
   // (models/gentle_throw) then keeps the unthrown part (1 - phi) of each mean and adds the
@@ -552,7 +547,7 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   if (layers != std::floor(layers))
     throw_bad_field("layered.layers", layers, "must be a whole number in [1, 20]");
   if (options.max_periods < options.min_periods || options.min_periods < 1)
-    throw InputError("max_periods must be >= min_periods >= 1");
+    throw InputError("max_periods must be >= min_periods >= 1");  // before the model is set up
   Setup setup;
   setup.n = static_cast<int>(layers);
   const double depth = s.bed.effective_depth_m(s.trough);

@@ -15,6 +15,7 @@
 #include "models/contact_path.hpp"
 #include "models/cvode_integrator.hpp"
 #include "models/fin_body.hpp"
+#include "models/steady_state.hpp"
 
 namespace vibcon {
 
@@ -113,48 +114,16 @@ struct PeriodMark {
   double vx, vz;
 };
 
-// Mean, spread and standard error of the per-period displacements in [begin, end).
-struct WindowStats {
-  double mean = 0.0, spread = 0.0, standard_error = 0.0;
-};
-
-WindowStats window_stats(const std::vector<double>& d, int begin, int end, int block) {
-  WindowStats w;
-  const int n = end - begin;
-  for (int i = begin; i < end; ++i) w.mean += d[i];
-  w.mean /= n;
-  for (int i = begin; i < end; ++i) w.spread += (d[i] - w.mean) * (d[i] - w.mean);
-  w.spread = n > 1 ? std::sqrt(w.spread / (n - 1)) : 0.0;
-  const int blocks = n / block;
-  if (blocks >= 2) {
-    double var = 0.0;
-    for (int b = 0; b < blocks; ++b) {
-      double m = 0.0;
-      for (int i = begin + b * block; i < begin + (b + 1) * block; ++i) m += d[i];
-      m /= block;
-      var += (m - w.mean) * (m - w.mean);
-    }
-    w.standard_error = std::sqrt(var / (blocks - 1) / blocks);
-  }
-  return w;
-}
-
 Prediction Simulation::run() {
   const double T = drive_.period_s();
   const FinProfile& fins = scenario_.trough.fins;
   const double pitch = fins.is_smooth() ? 0.0 : fins.pitch_m();
-  std::vector<double> displacement;  // per period
+  SteadyStateDetector detector(options_, T);
   std::vector<double> stick_time;
   std::vector<long> valley;          // fin period index of the body at each period end
   std::vector<PeriodMark> marks;
   std::deque<std::vector<std::vector<double>>> samples;
   const double dt_sample = T / options_.samples_per_period;
-  // Block averaging for motions with no periodic orbit (chaotic bouncing): blocks of 10
-  // periods, the first fifth of the run discarded as transient, converged when the standard
-  // error of the mean is below 2% of it or a fifth of the stationary threshold.
-  constexpr int block = 10;
-  constexpr int min_blocks = 6;
-  const double v_tolerance = 0.2 * stationary_velocity_m_s;
 
   auto mark = [&]() {
     const Eigen::Vector2d p = position(), v = velocity();
@@ -176,9 +145,7 @@ Prediction Simulation::run() {
 
   marks.push_back(mark());
   valley.push_back(valley_of(position().x()));
-  int multiple = 0;
-  bool converged = false;
-  for (int n = 0; n < options_.max_periods; ++n) {
+  for (int n = 0;; ++n) {
     const double t_end = (n + 1) * T;
     const double x0 = position().x();
     double stuck = 0.0;
@@ -201,7 +168,7 @@ Prediction Simulation::run() {
       t_ = step.t;
       if (step.root) handle_roots(step);
     }
-    displacement.push_back(position().x() - x0);
+    const double moved = position().x() - x0;
     stick_time.push_back(stuck);
     valley.push_back(valley_of(position().x()));
     if (options_.record_trajectory) {
@@ -210,30 +177,24 @@ Prediction Simulation::run() {
     }
     marks.push_back(mark());
     const int done = n + 1;
-    if (done < options_.min_periods) continue;
-    for (int m = 1; m <= 4 && multiple == 0; ++m)
-      if (done >= m + options_.min_periods - 1 && same(marks[done], marks[done - m])) multiple = m;
-    if (multiple) break;
-    if (done % block == 0 && done >= block * min_blocks) {
-      const int begin = (done / 5 / block) * block;
-      // A body that has not left its valley over the whole measured window is reported as
-      // v_c = 0 with no error (below): that answer already meets the goal, so stop here rather
-      // than average its rocking to the cap.
-      const auto [lo, hi] = std::minmax_element(valley.begin() + begin, valley.end());
-      const WindowStats w = window_stats(displacement, begin, done, block);
-      if ((pitch > 0.0 && *lo == *hi) ||
-          w.standard_error / T <= std::max(0.02 * std::abs(w.mean) / T, v_tolerance)) {
-        converged = true;
-        break;
-      }
-    }
+    // A body that has not left its valley over the whole measured window is reported as v_c =
+    // 0 with no error (below): that answer already meets the goal, so it stops there rather
+    // than average its rocking to the cap.
+    const bool stop = detector.add_period(
+        moved, [&](int m) { return same(marks[done], marks[done - m]); },
+        [&](int begin) {
+          const auto [lo, hi] = std::minmax_element(valley.begin() + begin, valley.end());
+          return pitch > 0.0 && *lo == *hi;
+        });
+    if (stop) break;
   }
-  const int periods = static_cast<int>(displacement.size());
-  const int begin = multiple > 0 ? periods - multiple : (periods / 5 / block) * block;
-  const WindowStats w = window_stats(displacement, begin, periods, block);
+  const int periods = detector.periods();
+  const SteadyWindow w = detector.window();
+  const int begin = w.begin;
+  const int multiple = detector.multiple();
   Prediction pred;
   pred.periods_simulated = periods;
-  pred.steady = multiple > 0 || converged;
+  pred.steady = detector.steady();
   pred.steady_period_multiple = multiple;
   double stuck = 0.0;
   for (int i = begin; i < periods; ++i) stuck += stick_time[i];
@@ -241,9 +202,9 @@ Prediction Simulation::run() {
   // A body that never left its valley has no long-run velocity, however it rocks inside it.
   const auto [lo, hi] = std::minmax_element(valley.begin() + begin, valley.end());
   pred.confined = pitch > 0.0 && *lo == *hi;
-  pred.conveying_velocity_m_s = pred.confined ? 0.0 : w.mean / T;
-  pred.period_spread_m_s = w.spread / T;
-  pred.standard_error_m_s = multiple > 0 || pred.confined ? 0.0 : w.standard_error / T;
+  pred.conveying_velocity_m_s = pred.confined ? 0.0 : w.mean_m / T;
+  pred.period_spread_m_s = w.spread_m / T;
+  pred.standard_error_m_s = pred.confined ? 0.0 : w.standard_error_m / T;
   pred.tips_crossed_per_period =
       pitch > 0.0 ? static_cast<double>(valley.back() - valley[begin]) / (periods - begin) : 0.0;
   pred.vibration_strength = vibration_strength(scenario_);
@@ -266,8 +227,6 @@ Prediction simulate_single_body(const Scenario& s, const BodyContact& contact,
                                 const PredictOptions& options) {
   require_non_negative("friction", contact.friction);
   require_in_closed("restitution", contact.restitution, 0.0, 1.0);
-  if (options.max_periods < options.min_periods || options.min_periods < 1)
-    throw InputError("max_periods must be >= min_periods >= 1");
   Simulation sim(s, contact, options);
   return sim.run();
 }

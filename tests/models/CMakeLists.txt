@@ -2,6 +2,7 @@ vibcon_add_test_suite(models_tests
   contact_path_test.cpp
   registry_test.cpp
   single_body_test.cpp
+  steady_state_test.cpp
   sweep_test.cpp
   LIBS vibcon_models)
 # The trough modes, oblique and layered models: their own suite.
