@@ -17,6 +17,12 @@ const std::vector<std::string>& design_variable_names() {
   return names;
 }
 
+std::string design_variable_list() {
+  std::string out;
+  for (const auto& n : design_variable_names()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 bool is_design_variable(const std::string& name) {
   const auto& n = design_variable_names();
   return std::find(n.begin(), n.end(), name) != n.end();

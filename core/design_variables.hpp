@@ -12,6 +12,8 @@ namespace vibcon {
 // "gravity_m_s2".
 const std::vector<std::string>& design_variable_names();
 bool is_design_variable(const std::string& name);
+// The names joined by ", ", for messages that list the valid ones.
+std::string design_variable_list();
 
 // Value of the variable in its edge unit; InputError for an unknown name.
 double get_design_variable(const Scenario& s, const std::string& name);

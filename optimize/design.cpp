@@ -6,6 +6,7 @@
 #include "optimize/design.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -158,17 +159,25 @@ Evaluated evaluate(const DesignProblem& p, const std::map<std::string, double>& 
   return e;
 }
 
-const Evaluated& cached_evaluate(const DesignProblem& p, const std::vector<std::string>& names,
-                                 const std::map<std::string, double>& fixed,
-                                 const std::vector<double>& x) {
+// The last evaluation per thread: NLopt asks for the objective and then each constraint at
+// the same x. It is keyed by the search it belongs to (a number drawn once per search) and x,
+// never by the problem's address, which a later problem can reuse.
+std::uint64_t new_search_id() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
+}
+
+const Evaluated& cached_evaluate(std::uint64_t search_id, const DesignProblem& p,
+                                 const std::vector<std::string>& names,
+                                 const std::map<std::string, double>& fixed, const std::vector<double>& x) {
   thread_local Evaluated cache;
-  thread_local const DesignProblem* owner = nullptr;
-  if (owner == &p && cache.key == x) return cache;
+  thread_local std::uint64_t owner = 0;
+  if (owner == search_id && cache.key == x) return cache;
   std::map<std::string, double> values = fixed;
   for (size_t i = 0; i < names.size(); ++i) values[names[i]] = x[i];
   cache = evaluate(p, values);
   cache.key = x;
-  owner = &p;
+  owner = search_id;
   return cache;
 }
 
@@ -365,8 +374,9 @@ DesignResult optimize_design(const DesignProblem& p, const SearchSettings& setti
     sp.start.push_back(std::clamp(get_design_variable(p.base, v.name), v.lower, v.upper));
   }
   const auto names = r.free_variables;
-  sp.objective = [&p, names, fixed](const std::vector<double>& x) {
-    return cached_evaluate(p, names, fixed, x).objective;
+  const std::uint64_t id = new_search_id();
+  sp.objective = [&p, names, fixed, id](const std::vector<double>& x) {
+    return cached_evaluate(id, p, names, fixed, x).objective;
   };
   std::map<std::string, double> probe = fixed;
   for (size_t i = 0; i < names.size(); ++i) probe[names[i]] = sp.start[i];
@@ -379,13 +389,13 @@ DesignResult optimize_design(const DesignProblem& p, const SearchSettings& setti
            return design_constraint_values(p, values)[k].second;
          }});
   }
-  sp.constraints.push_back({"valid_geometry", [&p, names, fixed](const std::vector<double>& x) {
-                              return cached_evaluate(p, names, fixed, x).valid ? -1.0 : 1.0;
+  sp.constraints.push_back({"valid_geometry", [&p, names, fixed, id](const std::vector<double>& x) {
+                              return cached_evaluate(id, p, names, fixed, x).valid ? -1.0 : 1.0;
                             }});
   if (p.constraints.require_conveying) {
     sp.constraints.push_back(
-        {"state_3", [&p, names, fixed](const std::vector<double>& x) {
-           const double v = cached_evaluate(p, names, fixed, x).worst_velocity;
+        {"state_3", [&p, names, fixed, id](const std::vector<double>& x) {
+           const double v = cached_evaluate(id, p, names, fixed, x).worst_velocity;
            return 1.0 - v / stationary_velocity_m_s;
          }});
   }
