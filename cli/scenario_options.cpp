@@ -12,15 +12,15 @@ void add_scenario_options(CLI::App& cmd, ScenarioOptions& o) {
   cmd.add_option("-s,--scenario", o.scenario_path,
                  "Scenario file (TOML); default: the paper's trough, data/scenarios/paper.toml");
   auto* g = "Scenario overrides";
-  cmd.add_option("--amplitude-mm", o.amplitude_mm, "Drive amplitude A [mm], > 0")->group(g);
-  cmd.add_option("--frequency-hz", o.frequency_hz, "Drive frequency f [Hz], > 0")->group(g);
+  cmd.add_option("--amplitude-mm", o.amplitude_mm, "Drive amplitude A [mm], in (0, 100]")->group(g);
+  cmd.add_option("--frequency-hz", o.frequency_hz, "Drive frequency f [Hz], in [0.1, 10000]")->group(g);
   cmd.add_option("--incline-deg", o.incline_deg, "Trough inclination theta [deg], in (-90, 90)")->group(g);
-  cmd.add_option("--tan-alpha", o.tan_alpha, "Steep fin face slope tan(alpha), > 0")->group(g);
-  cmd.add_option("--tan-beta", o.tan_beta, "Gentle fin face slope tan(beta), > 0")->group(g);
-  cmd.add_option("--fin-height-mm", o.fin_height_mm, "Fin height h_F [mm], > 0")->group(g);
+  cmd.add_option("--tan-alpha", o.tan_alpha, "Steep fin face slope tan(alpha), in [0.01, 100]")->group(g);
+  cmd.add_option("--tan-beta", o.tan_beta, "Gentle fin face slope tan(beta), in [0.01, 100]")->group(g);
+  cmd.add_option("--fin-height-mm", o.fin_height_mm, "Fin height h_F [mm], in (0, 50]")->group(g);
   cmd.add_flag("--smooth", o.smooth, "Smooth floor without fins")->group(g);
   cmd.add_option("--normal-ratio", o.normal_amplitude_ratio,
-                 "Normal drive amplitude as a fraction of A, >= 0")->group(g);
+                 "Normal drive amplitude as a fraction of A, in [0, 10]")->group(g);
   cmd.add_option("--normal-phase-deg", o.normal_phase_deg, "Phase of the normal drive [deg]")->group(g);
   cmd.add_flag("--trough-modes", o.trough_modes,
                "Normal motion from the trough's first bending mode (63 Hz, damping 0.05, "
@@ -32,11 +32,11 @@ void add_scenario_options(CLI::App& cmd, ScenarioOptions& o) {
   cmd.add_option("--mode-coupling", o.mode_coupling,
                  "Coupling of the drive into the first mode (implies --trough-modes)")->group(g);
   cmd.add_option("--planet", o.planet, "Gravity by name: earth (9.8), moon (1.62), mars (3.71)")->group(g);
-  cmd.add_option("--gravity-m-s2", o.gravity_m_s2, "Gravity [m/s2], > 0 (custom planet)")->group(g);
-  cmd.add_option("--friction", o.friction, "Particle-wall and particle-particle friction mu_s, >= 0")->group(g);
+  cmd.add_option("--gravity-m-s2", o.gravity_m_s2, "Gravity [m/s2], in [0.001, 100] (custom planet)")->group(g);
+  cmd.add_option("--friction", o.friction, "Particle-wall and particle-particle friction mu_s, in [0, 2]")->group(g);
   cmd.add_option("--restitution", o.restitution, "Particle-wall and particle-particle restitution e, in [0, 1]")->group(g);
-  cmd.add_option("--particle-diameter-mm", o.particle_diameter_mm, "Particle diameter d [mm], >= 0 (0: point mass)")->group(g);
-  cmd.add_option("--bed-depth-mm", o.bed_depth_mm, "Bed depth [mm], > 0 (default: sample volume spread over the trough)")->group(g);
+  cmd.add_option("--particle-diameter-mm", o.particle_diameter_mm, "Particle diameter d [mm], in [0, 20] (0: point mass)")->group(g);
+  cmd.add_option("--bed-depth-mm", o.bed_depth_mm, "Bed depth [mm], in (0, 1000] (default: sample volume spread over the trough)")->group(g);
 }
 
 Scenario build_scenario(const ScenarioOptions& o) {

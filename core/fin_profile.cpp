@@ -21,9 +21,12 @@ const char* face_kind_name(FaceKind kind) {
 FinProfile FinProfile::smooth() { return FinProfile(); }
 
 FinProfile FinProfile::sawtooth(double tan_alpha, double tan_beta, double height_m) {
-  require_positive("fins.tan_alpha", tan_alpha);
-  require_positive("fins.tan_beta", tan_beta);
+  // Faces from 0.6 to 89.4 deg and fins up to 50 mm: flatter or steeper faces are a smooth
+  // floor or a wall, and no model resolves a face a millionth of its height long.
+  require_in_closed("fins.tan_alpha", tan_alpha, 0.01, 100.0);
+  require_in_closed("fins.tan_beta", tan_beta, 0.01, 100.0);
   require_positive("fins.height_mm", height_m * 1e3);
+  require_in_closed("fins.height_mm", height_m * 1e3, 0.0, 50.0);
   FinProfile p;
   p.smooth_ = false;
   p.tan_alpha_ = tan_alpha;

@@ -6,6 +6,26 @@
 
 namespace vibcon {
 
+namespace {
+std::string printable(const std::string& message) {
+  std::string out;
+  out.reserve(message.size());
+  for (const unsigned char c : message) {
+    if (c >= 0x20 && c != 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static const char* hex = "0123456789abcdef";
+      out += "\\u00";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+}  // namespace
+
+InputError::InputError(const std::string& message) : std::runtime_error(printable(message)) {}
+
 std::string format_number(double value, int significant_digits) {
   std::ostringstream out;
   out.precision(significant_digits);

@@ -8,7 +8,9 @@ namespace vibcon {
 
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  // Control characters in the message (a key holding "\u0000" in a file) are written as
+  // \uXXXX: the message is printed as one C string on one line, and a NUL would cut it short.
+  explicit InputError(const std::string& message);
 };
 
 // Builds "<field> = <value>: <requirement>" and throws it.

@@ -29,18 +29,21 @@ double Material::effective_shear_pw() const {
 }
 
 void validate(const Material& m) {
-  require_positive("material.particle_density_kg_m3", m.particle_density_kg_m3);
-  require_positive("material.particle_shear_modulus_pa", m.particle_shear_modulus_pa);
-  require_in_open("material.particle_poisson", m.particle_poisson, -1.0, 0.5);
-  require_positive("material.wall_density_kg_m3", m.wall_density_kg_m3);
-  require_positive("material.wall_shear_modulus_pa", m.wall_shear_modulus_pa);
-  require_in_open("material.wall_poisson", m.wall_poisson, -1.0, 0.5);
+  // Solids from foams (10 kg/m3, 1 kPa) to osmium and diamond (3e4 kg/m3, 1e12 Pa); Poisson
+  // ratios of granular solids and trough materials lie in [0, 0.5). Friction above 2 and
+  // rolling resistance above 1 describe no dry granular contact.
+  require_in_closed("material.particle_density_kg_m3", m.particle_density_kg_m3, 10.0, 3e4);
+  require_in_closed("material.particle_shear_modulus_pa", m.particle_shear_modulus_pa, 1e3, 1e12);
+  require_in_closed("material.particle_poisson", m.particle_poisson, 0.0, 0.4999);
+  require_in_closed("material.wall_density_kg_m3", m.wall_density_kg_m3, 10.0, 3e4);
+  require_in_closed("material.wall_shear_modulus_pa", m.wall_shear_modulus_pa, 1e3, 1e12);
+  require_in_closed("material.wall_poisson", m.wall_poisson, 0.0, 0.4999);
   require_in_closed("material.restitution_pp", m.restitution_pp, 0.0, 1.0);
   require_in_closed("material.restitution_pw", m.restitution_pw, 0.0, 1.0);
-  require_non_negative("material.friction_pp", m.friction_pp);
-  require_non_negative("material.friction_pw", m.friction_pw);
-  require_non_negative("material.rolling_pp", m.rolling_pp);
-  require_non_negative("material.rolling_pw", m.rolling_pw);
+  require_in_closed("material.friction_pp", m.friction_pp, 0.0, 2.0);
+  require_in_closed("material.friction_pw", m.friction_pw, 0.0, 2.0);
+  require_in_closed("material.rolling_pp", m.rolling_pp, 0.0, 1.0);
+  require_in_closed("material.rolling_pw", m.rolling_pw, 0.0, 1.0);
 }
 
 }  // namespace vibcon

@@ -18,8 +18,11 @@ double Bed::bulk_density_kg_m3(double particle_density_kg_m3) const {
 }
 
 void validate(const Bed& b) {
+  // Up to a cubic metre of sample, grains up to 20 mm and beds up to 1 m deep: a conveyor
+  // trough, not a silo.
   require_positive("bed.sample_volume_mm3", b.sample_volume_m3 / units::mm3);
-  require_non_negative("bed.particle_diameter_mm", units::m_to_mm(b.particle_diameter_m));
+  require_in_closed("bed.sample_volume_mm3", b.sample_volume_m3 / units::mm3, 0.0, 1e9);
+  require_in_closed("bed.particle_diameter_mm", units::m_to_mm(b.particle_diameter_m), 0.0, 20.0);
   require_non_negative("bed.diameter_min_mm", units::m_to_mm(b.diameter_min_m));
   require_non_negative("bed.diameter_max_mm", units::m_to_mm(b.diameter_max_m));
   if (b.diameter_min_m > b.particle_diameter_m || b.diameter_max_m < b.particle_diameter_m)
@@ -30,12 +33,13 @@ void validate(const Bed& b) {
   if (b.particle_count < 1)
     throw_bad_field("bed.particle_count", b.particle_count, "must be >= 1");
   require_in_open("bed.packing_fraction", b.packing_fraction, 0.0, 0.75);
-  require_non_negative("bed.depth_mm", units::m_to_mm(b.depth_m));
+  require_in_closed("bed.depth_mm", units::m_to_mm(b.depth_m), 0.0, 1000.0);
 }
 
 void validate(const Trough& t) {
-  require_positive("trough.length_mm", units::m_to_mm(t.length_m));
-  require_positive("trough.width_mm", units::m_to_mm(t.width_m));
+  // Troughs from 1 mm to 100 m long and 0.1 mm to 10 m wide.
+  require_in_closed("trough.length_mm", units::m_to_mm(t.length_m), 1.0, 1e5);
+  require_in_closed("trough.width_mm", units::m_to_mm(t.width_m), 0.1, 1e4);
   require_in_open("trough.incline_deg", units::rad_to_deg(t.incline_rad), -90.0, 90.0);
   require_non_negative("trough.cover_height_mm", units::m_to_mm(t.cover_height_m));
   if (t.cover_height_m > 0.0 && t.cover_height_m <= t.fins.height_m())
@@ -60,9 +64,13 @@ void validate(const Scenario& s) {
   validate(s.trough);
   validate(s.material);
   validate(s.bed);
-  require_positive("environment.gravity_m_s2", s.environment.gravity_m_s2);
+  // From a small moon (Phobos, 0.0057 m/s2) to ten times the Earth's.
+  require_in_closed("environment.gravity_m_s2", s.environment.gravity_m_s2, 1e-3, 100.0);
   if (s.trough_modes) validate(*s.trough_modes);
   const double d = s.bed.particle_diameter_m;
+  if (d > s.trough.width_m)
+    throw_bad_field("trough.width_mm", units::m_to_mm(s.trough.width_m),
+                    "must be at least the particle diameter (" + format_number(units::m_to_mm(d)) + " mm)");
   if (!s.trough.fins.is_smooth() && d > s.trough.fins.pitch_m())
     throw_bad_field("bed.particle_diameter_mm", units::m_to_mm(d),
                     "must not exceed the fin pitch (" +

@@ -129,14 +129,7 @@ void read_environment(TomlTable t, Environment& e) {
 }  // namespace
 
 Scenario read_scenario_text(const std::string& text, const std::string& origin) {
-  toml::value root;
-  try {
-    std::istringstream in(text);
-    root = toml::parse(in, origin);
-  } catch (const std::exception& e) {
-    std::string what = e.what();
-    throw InputError(origin + ": not valid TOML: " + what.substr(0, what.find('\n')));
-  }
+  const toml::value root = parse_toml_text(text, origin);
   TomlTable top(root, origin, "");
   Scenario s = paper_scenario();
   s.source = origin;

@@ -46,7 +46,17 @@ class TomlTable {
   std::string table_name_;
 };
 
-// Parses a TOML file; unreadable files and syntax errors become InputError naming the file.
+// Limits checked before a text reaches the TOML parser, which recurses on nesting and slows
+// down on very long dotted keys: a hostile or broken file gets a clear refusal, not a stack
+// overflow or seconds of parsing.
+inline constexpr std::size_t max_toml_bytes = 1 << 20;
+inline constexpr int max_toml_nesting = 32;   // arrays and inline tables inside each other
+inline constexpr int max_toml_key_dots = 32;  // parts of one dotted key, less one
+
+// Parses TOML text; InputError naming `origin` for text over the limits above or not TOML,
+// syntax errors with their line and column ("file:3:18: not valid TOML: ...").
+toml::value parse_toml_text(const std::string& text, const std::string& origin);
+// Reads and parses a TOML file; unreadable files become InputError naming the file.
 toml::value parse_toml_file(const std::string& path);
 
 }  // namespace vibcon

@@ -6,6 +6,7 @@
 #include <sundials/sundials_context.hpp>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace vibcon {
@@ -33,6 +34,8 @@ struct CvodeIntegrator::Impl {
   int n_roots = -1;
   bool initialised = false;
   long steps_before = 0;  // steps of the phases finished before the current one
+  long max_total_steps = CvodeIntegrator::default_max_total_steps;
+  long max_steps_per_call = 100000;
   std::string last_error;
 
   static int rhs_trampoline(double t, N_Vector y, N_Vector ydot, void* data) {
@@ -122,12 +125,48 @@ void CvodeIntegrator::start(double t0, const double* y0, Rhs rhs, int n_roots, R
   }
 }
 
+namespace {
+[[noreturn]] void throw_work_limit(long limit, double t) {
+  throw std::runtime_error("model work limit: more than " + std::to_string(limit) +
+                             " integrator steps by t = " + std::to_string(t) +
+                             " s; the model cannot answer this input in reasonable time");
+}
+}  // namespace
+
+// Each call may take at most what is left of the run's work limit; CVODE's "too much work"
+// at the limit becomes the work-limit message.
+void CvodeIntegrator::check_step(int flag) {
+  Impl& s = *impl_;
+  if (flag == CV_TOO_MUCH_WORK && steps_taken() >= s.max_total_steps) {
+    double t = 0.0;
+    CVodeGetCurrentTime(s.mem, &t);
+    throw_work_limit(s.max_total_steps, t);
+  }
+  check(flag, "CVode", s.last_error);
+}
+
+void CvodeIntegrator::budget_call() {
+  Impl& s = *impl_;
+  const long left = s.max_total_steps - steps_taken();
+  if (left <= 0) {
+    double t = 0.0;
+    CVodeGetCurrentTime(s.mem, &t);
+    throw_work_limit(s.max_total_steps, t);
+  }
+  const long per_call = std::min(left, 100000L);
+  if (per_call != s.max_steps_per_call) {
+    check(CVodeSetMaxNumSteps(s.mem, per_call), "CVodeSetMaxNumSteps");
+    s.max_steps_per_call = per_call;
+  }
+}
+
 CvodeIntegrator::Step CvodeIntegrator::advance(double t_target, double t_stop, double* y) {
   Impl& s = *impl_;
+  budget_call();
   check(CVodeSetStopTime(s.mem, t_stop), "CVodeSetStopTime", s.last_error);
   Step step;
   const int flag = CVode(s.mem, t_target, s.y, &step.t, CV_NORMAL);
-  check(flag, "CVode", s.last_error);
+  check_step(flag);
   for (int i = 0; i < s.n; ++i) y[i] = NV_Ith_S(s.y, i);
   if (flag == CV_ROOT_RETURN) {
     step.root = true;
@@ -139,10 +178,11 @@ CvodeIntegrator::Step CvodeIntegrator::advance(double t_target, double t_stop, d
 
 CvodeIntegrator::Step CvodeIntegrator::advance_one_step(double t_stop, double* y) {
   Impl& s = *impl_;
+  budget_call();
   check(CVodeSetStopTime(s.mem, t_stop), "CVodeSetStopTime", s.last_error);
   Step step;
   const int flag = CVode(s.mem, t_stop, s.y, &step.t, CV_ONE_STEP);
-  check(flag, "CVode", s.last_error);
+  check_step(flag);
   for (int i = 0; i < s.n; ++i) y[i] = NV_Ith_S(s.y, i);
   if (flag == CV_ROOT_RETURN) {
     step.root = true;
@@ -161,6 +201,8 @@ void CvodeIntegrator::interpolate(double t, double* y) const {
   N_VDestroy(out);
   check(flag, "CVodeGetDky", s.last_error);
 }
+
+void CvodeIntegrator::set_max_total_steps(long steps) { impl_->max_total_steps = steps; }
 
 long CvodeIntegrator::steps_taken() const {
   long n = 0;

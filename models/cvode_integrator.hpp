@@ -47,8 +47,16 @@ class CvodeIntegrator {
   // Steps over all phases since construction.
   long steps_taken() const;
 
+  // The work limit of one model run: advancing past this many steps in all throws
+  // std::runtime_error naming the limit and the time reached, so that no input can keep a
+  // model integrating for minutes. A few thousand steps a period is the usual cost.
+  static constexpr long default_max_total_steps = 5'000'000;
+  void set_max_total_steps(long steps);
+
  private:
   struct Impl;
+  void budget_call();
+  void check_step(int flag);
   std::unique_ptr<Impl> impl_;
 };
 

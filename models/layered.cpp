@@ -546,8 +546,7 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   const double layers = p.at("layers");
   if (layers != std::floor(layers))
     throw_bad_field("layered.layers", layers, "must be a whole number in [1, 20]");
-  if (options.max_periods < options.min_periods || options.min_periods < 1)
-    throw InputError("max_periods must be >= min_periods >= 1");  // before the model is set up
+  validate(options);  // before the model is set up
   Setup setup;
   setup.n = static_cast<int>(layers);
   const double depth = s.bed.effective_depth_m(s.trough);

@@ -69,6 +69,10 @@ class Model {
                              const PredictOptions& options) const = 0;
 };
 
+// InputError naming the option for tolerances, period caps or trajectory sizes out of range
+// (NaN included); every model checks its options with it before it starts.
+void validate(const PredictOptions& o);
+
 // Defaults filled in; InputError for an unknown name or a value outside the bounds.
 ParameterValues resolve_parameters(const Model& m, const ParameterValues& given);
 

@@ -35,6 +35,18 @@ const Model& find_model(const std::string& name) {
   throw_bad_field("model", "\"" + name + "\"", "must be one of " + known);
 }
 
+void validate(const PredictOptions& o) {
+  require_in_closed("relative_tolerance", o.relative_tolerance, 1e-14, 1e-3);
+  require_in_closed("absolute_tolerance_scale", o.absolute_tolerance_scale, 1e-14, 1e-2);
+  if (o.min_periods < 1 || o.min_periods > 100000) throw_bad_field("min_periods", o.min_periods, "must be in [1, 100000]");
+  if (o.max_periods < o.min_periods || o.max_periods > 100000)
+    throw_bad_field("max_periods", o.max_periods, "must be in [min_periods, 100000]");
+  if (o.samples_per_period < 4 || o.samples_per_period > 10000)
+    throw_bad_field("samples_per_period", o.samples_per_period, "must be in [4, 10000]");
+  if (o.trajectory_periods < 1 || o.trajectory_periods > 10000)
+    throw_bad_field("trajectory_periods", o.trajectory_periods, "must be in [1, 10000]");
+}
+
 ParameterValues resolve_parameters(const Model& m, const ParameterValues& given) {
   ParameterValues out;
   const auto params = m.parameters();

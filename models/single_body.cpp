@@ -227,6 +227,7 @@ Prediction simulate_single_body(const Scenario& s, const BodyContact& contact,
                                 const PredictOptions& options) {
   require_non_negative("friction", contact.friction);
   require_in_closed("restitution", contact.restitution, 0.0, 1.0);
+  validate(options);
   Simulation sim(s, contact, options);
   return sim.run();
 }

@@ -23,6 +23,14 @@ TOML
 printf '[drive\namplitude_mm = 0.4\n' > "$work/syntax.toml"
 printf '[drive]\namplitude_mm = 0.4\n' > "$work/unreadable.toml"
 chmod 000 "$work/unreadable.toml"
+# Hostile files: nesting that would overflow the parser's stack, a dotted key of 40,000 parts,
+# numbers too large for their type, a NUL inside a key.
+python3 -c "print('a = ' + '[' * 20000 + ']' * 20000)" > "$work/deep.toml"
+python3 -c "print('.'.join(['a'] * 40000) + ' = 1')" > "$work/dotted.toml"
+printf '[bed]\nparticle_count = 99999999999999999999\n' > "$work/big_integer.toml"
+printf '[material]\nparticle_shear_modulus_pa = 1e309\n' > "$work/big_float.toml"
+printf '[trough]\nwidth_mm = 0.05\n' > "$work/narrow.toml"
+printf '[drive]\n"amp\\u0000litude" = 1\n' > "$work/nul_key.toml"
 
 expect_rejected() {
   local name=$1 field=$2
@@ -89,7 +97,18 @@ for cmd in predict sweep; do
   run "unknown model" model --model singlebody
   run "unknown parameter" parameter --param nonsense=1
   run "parameter out of bounds" restitution --param restitution=2
+  run "nesting too deep" "nested deeper" --scenario "$work/deep.toml"
+  run "dotted key too long" "dotted key" --scenario "$work/dotted.toml"
+  run "integer too large" "particle_count: the number is too large" --scenario "$work/big_integer.toml"
+  run "float too large" "particle_shear_modulus_pa: the number is too large" --scenario "$work/big_float.toml"
+  run "NUL in a key" 'amp\\u0000litude' --scenario "$work/nul_key.toml"
+  run "frequency beyond any vibrator" frequency_hz --frequency-hz 1e5
+  run "friction absurd" friction --friction 10
+  run "gravity denormal" gravity --gravity-m-s2 1e-320
+  run "trough narrower than a grain" width_mm --scenario "$work/narrow.toml"
 done
+expect_predict_rejected "tolerance nan" tolerance --tolerance nan
+expect_predict_rejected "syntax error with its line" "syntax.toml:1:" --scenario "$work/syntax.toml"
 # Sweep-only: bad axes and presets.
 expect_rejected "bad axis range" amplitudes sweep --amplitudes-mm 1:0:0.1 -q
 expect_rejected "zero step" amplitudes sweep --amplitudes-mm 0:1:0 -q
