@@ -20,7 +20,26 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
+namespace {
+
+// The temporary name adds ".partial-<pid>" to the file name; with it the name must still fit.
+constexpr std::size_t max_output_name = 255 - 20;
+
+// The target of an atomic write is absent or a regular file: the rename would replace a
+// symbolic link, a FIFO or a device (as root, /dev/full) with a plain file.
+void require_replaceable(const std::string& what, const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::symlink_status(path, ec);
+  if (ec || st.type() == std::filesystem::file_type::not_found || st.type() == std::filesystem::file_type::regular)
+    return;
+  throw InputError(what + path.string() + ": exists and is not a regular file (a link, a device, a pipe or a folder); "
+                   "give a new file name");
+}
+
+}  // namespace
+
 AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
+  require_replaceable("", target_);
   temp_ = target_;
   temp_ += ".partial-" + std::to_string(::getpid());
   out_.open(temp_, std::ios::binary | std::ios::trunc);
@@ -45,6 +64,10 @@ void AtomicFile::commit() {
 
 void require_writable_output(const std::string& option, const std::filesystem::path& path) {
   std::error_code ec;
+  if (path.empty()) throw InputError(option + " = \"\": must name a file");
+  if (path.filename().string().size() > max_output_name)
+    throw InputError(option + " = " + path.string() + ": the file name is longer than " +
+                     std::to_string(max_output_name) + " characters");
   const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   if (!std::filesystem::is_directory(dir, ec))
     throw InputError(option + " = " + path.string() + ": folder " + dir.string() +
@@ -54,6 +77,7 @@ void require_writable_output(const std::string& option, const std::filesystem::p
                      " is not writable");
   if (std::filesystem::is_directory(path, ec))
     throw InputError(option + " = " + path.string() + ": is a folder, not a file");
+  require_replaceable(option + " = ", path);
 }
 
 void write_file_atomically(const std::filesystem::path& target, const std::string& content) {

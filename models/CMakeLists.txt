@@ -8,6 +8,7 @@ add_library(vibcon_models
   gentle_throw.cpp
   layered.cpp
   oblique.cpp
+  physical_bounds.cpp
   registry.cpp
   single_body.cpp
   steady_state.cpp

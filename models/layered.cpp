@@ -34,6 +34,7 @@
 #include "models/fin_body.hpp"
 #include "models/fin_grip.hpp"
 #include "models/gentle_throw.hpp"
+#include "models/physical_bounds.hpp"
 #include "models/single_body.hpp"
 #include "models/steady_state.hpp"
 
@@ -476,7 +477,8 @@ Prediction LayeredSimulation::run() {
     weighted += vc[k] / n_;  // equal masses
   }
   for (int i = win.begin; i < win.end; ++i) stick += floor_stick[i];
-  pred.stick_fraction = stick / window;
+  // The per-period fractions add up to the window only to rounding.
+  pred.stick_fraction = std::min(1.0, stick / window);
   pred.conveying_velocity_m_s = weighted;
   pred.period_spread_m_s = win.spread_m / T;
   pred.standard_error_m_s = win.standard_error_m / T;
@@ -586,6 +588,7 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
     pred.extra["floor_forward_friction"] = setup.floor.forward;
     pred.extra["floor_backward_friction"] = setup.floor.backward;
   }
+  check_physical_bounds(pred, s, name());
   return pred;
 }
 

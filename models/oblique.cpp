@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/units.hpp"
+#include "models/physical_bounds.hpp"
 #include "models/registry.hpp"
 #include "models/single_body.hpp"
 
@@ -56,6 +57,7 @@ Prediction ObliqueModel::predict(const Scenario& s, const ParameterValues& value
   pred.extra["normal_phase_deg"] = units::rad_to_deg(modal.drive.normal().phase_rad);
   pred.extra["oblique_angle_deg"] = units::rad_to_deg(std::atan(modal.drive.normal().amplitude_ratio));
   pred.extra["throw_number"] = throw_number(modal);
+  check_physical_bounds(pred, modal, name());
   return pred;
 }
 

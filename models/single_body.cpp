@@ -15,6 +15,7 @@
 #include "models/contact_path.hpp"
 #include "models/cvode_integrator.hpp"
 #include "models/fin_body.hpp"
+#include "models/physical_bounds.hpp"
 #include "models/steady_state.hpp"
 
 namespace vibcon {
@@ -44,6 +45,7 @@ Prediction SingleBodyModel::predict(const Scenario& s, const ParameterValues& va
   Prediction p = simulate_single_body(s, single_body_contact(s, resolve_parameters(*this, values)),
                                       options);
   p.model = name();
+  check_physical_bounds(p, s, name());
   return p;
 }
 
@@ -198,7 +200,8 @@ Prediction Simulation::run() {
   pred.steady_period_multiple = multiple;
   double stuck = 0.0;
   for (int i = begin; i < periods; ++i) stuck += stick_time[i];
-  pred.stick_fraction = stuck / ((periods - begin) * T);
+  // The step durations add up to the window only to rounding: 1 + 1e-16 is still "always".
+  pred.stick_fraction = std::min(1.0, stuck / ((periods - begin) * T));
   // A body that never left its valley has no long-run velocity, however it rocks inside it.
   const auto [lo, hi] = std::minmax_element(valley.begin() + begin, valley.end());
   pred.confined = pitch > 0.0 && *lo == *hi;

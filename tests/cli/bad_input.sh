@@ -108,6 +108,28 @@ for cmd in predict sweep; do
   run "trough narrower than a grain" width_mm --scenario "$work/narrow.toml"
 done
 expect_predict_rejected "tolerance nan" tolerance --tolerance nan
+# Output targets: empty, a name too long for the file system, and existing things that are not
+# regular files (the atomic rename would replace them).
+long_name="$work/$(printf 'a%.0s' $(seq 300)).csv"
+for case in "must name a file|" "longer than|$long_name"; do
+  want=${case%%|*} target=${case#*|}
+  err=$(cd "$work" && "$vibcon" sweep --amplitudes-mm 0.2 -q -o "$target" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" -ne 2 ] || ! grep -q "$want" <<<"$err"; then
+    echo "FAIL: sweep -o '$target': rc=$rc message=[$err]"; failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+done
+ln -s "$work/elsewhere.csv" "$work/link.csv"
+mkfifo "$work/fifo.csv"
+for target in "$work/link.csv" "$work/fifo.csv"; do
+  err=$("$vibcon" predict --trajectory "$target" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" -ne 2 ] || ! grep -q "not a regular file" <<<"$err" || [ ! -p "$work/fifo.csv" ] || [ ! -L "$work/link.csv" ]; then
+    echo "FAIL: trajectory onto $target: rc=$rc message=[$err]"; failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+done
 expect_predict_rejected "syntax error with its line" "syntax.toml:1:" --scenario "$work/syntax.toml"
 # Sweep-only: bad axes and presets.
 expect_rejected "bad axis range" amplitudes sweep --amplitudes-mm 1:0:0.1 -q
