@@ -32,7 +32,9 @@ void validate(const Bed& b) {
                     "must bracket bed.particle_diameter_mm");
   if (b.particle_count < 1)
     throw_bad_field("bed.particle_count", b.particle_count, "must be >= 1");
-  require_in_open("bed.packing_fraction", b.packing_fraction, 0.0, 0.75);
+  // From a loose, aerated bed to beyond random close packing (0.64); 1e-320 made a bed with no
+  // mass per layer, which no integrator can step.
+  require_in_closed("bed.packing_fraction", b.packing_fraction, 0.1, 0.74);
   require_in_closed("bed.depth_mm", units::m_to_mm(b.depth_m), 0.0, 1000.0);
 }
 
@@ -67,6 +69,14 @@ void validate(const Scenario& s) {
   // From a small moon (Phobos, 0.0057 m/s2) to ten times the Earth's.
   require_in_closed("environment.gravity_m_s2", s.environment.gravity_m_s2, 1e-3, 100.0);
   if (s.trough_modes) validate(*s.trough_modes);
+  // A vibratory conveyor runs at Gamma of a few to a few tens (the paper's at most 40, a lunar
+  // design at Earth's drive some 70); beyond 200 the bed is a gas, which no model here
+  // describes, and the answers run away.
+  const double gamma = s.drive.peak_acceleration() / s.environment.gravity_m_s2;
+  if (gamma > 200.0)
+    throw_bad_field("drive.amplitude_mm/frequency_hz", format_number(units::m_to_mm(s.drive.amplitude_m())) + " mm, " +
+                        format_number(s.drive.frequency_hz()) + " Hz",
+                    "give Gamma = A (2 pi f)^2 / g = " + format_number(gamma, 4) + ": must be at most 200");
   const double d = s.bed.particle_diameter_m;
   if (d > s.trough.width_m)
     throw_bad_field("trough.width_mm", units::m_to_mm(s.trough.width_m),
