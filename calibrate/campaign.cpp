@@ -1,7 +1,12 @@
 // The campaign loop with its run cache.
 #include "calibrate/campaign.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <memory>
 
 #include "calibrate/run_key.hpp"
 #include "core/input_error.hpp"
@@ -51,6 +56,7 @@ DataPoint point_from_result(const CampaignPoint& p, const nlohmann::json& r) {
 namespace {
 
 constexpr const char* failed_file = "failed.json";
+constexpr const char* run_lock_file = "run.lock";
 
 nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(read_text_file(p.string()));
@@ -58,12 +64,40 @@ nlohmann::json read_json(const fs::path& p) {
 
 // Copies a settled state (a file or a folder) into the shared place under a temporary name,
 // then renames it: an interrupted copy never passes for a settled bed.
+// The temporary name is the process's own, so two campaigns sharing a cache never write into
+// each other's copy; the one that renames second replaces an identical bed.
 void share_settled_state(const fs::path& from, const fs::path& shared) {
-  const fs::path partial = shared.string() + ".partial";
+  const fs::path partial = shared.string() + ".partial-" + std::to_string(::getpid());
   fs::remove_all(partial);
   fs::copy(from, partial, fs::copy_options::recursive);
+  std::error_code ec;
+  if (fs::is_directory(shared, ec)) fs::remove_all(shared, ec);
   fs::rename(partial, shared);
 }
+
+// An exclusive lock on a run's folder for as long as this process runs it: a second campaign
+// on the same cache skips the point instead of computing it twice (and writing the same files
+// at once). flock is released by the kernel when the holder dies, so a killed run leaves no
+// stale lock behind.
+class RunLock {
+ public:
+  explicit RunLock(const fs::path& dir) {
+    fs::create_directories(dir);
+    fd_ = ::open((dir / run_lock_file).c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error("cannot open the run lock in " + dir.string());
+    held_ = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+  }
+  ~RunLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+  bool held() const { return held_; }
+
+ private:
+  int fd_ = -1;
+  bool held_ = false;
+};
 
 }  // namespace
 
@@ -94,6 +128,13 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
     } else if (settings.cached_only) {
       rec.status = RunStatus::NotRun;
       rec.message = fs::exists(dir / dem::checkpoint_file) ? "in progress (checkpoint kept)" : "";
+    } else if (auto lock = std::make_unique<RunLock>(dir); !lock->held()) {
+      rec.status = RunStatus::NotRun;
+      rec.message = "running in another process";
+    } else if (fs::exists(dir / dem::result_file)) {
+      // Finished by another process while this one waited its turn.
+      result = read_json(dir / dem::result_file);
+      rec.status = RunStatus::Cached;
     } else {
       fs::remove(dir / failed_file);
       dem::RunOptions o = design.run;

@@ -4,6 +4,10 @@
 // state, result), so the cache logic is tested in milliseconds.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -241,4 +245,29 @@ TEST_CASE("a campaign with LIGGGHTS refuses a point it cannot run before writing
   CHECK_THROWS_WITH(run_campaign(d, cs, e), Catch::Contains("point a-01, --engine liggghts: --periodic"));
   CHECK(f.total == 0);
   CHECK_FALSE(fs::exists(cs.cache_dir));
+}
+
+TEST_CASE("a point another process is running is skipped, not computed twice", "[calibrate][campaign]") {
+  const fs::path dir = fresh_dir("locked");
+  const CampaignDesign d = read_campaign(write_campaign(dir, five_points).string());
+  CampaignSettings cs;
+  cs.cache_dir = (dir / "cache").string();
+  FakeDem f;
+  const DemEngine e = engine_of(f);
+  // Another campaign holds the second point: its lock, taken as that process would.
+  const fs::path busy = fs::path(cs.cache_dir) / cache_key(d, d.points[1], e);
+  fs::create_directories(busy);
+  const int fd = ::open((busy / "run.lock").c_str(), O_CREAT | O_RDWR, 0644);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  const CampaignOutcome first = run_campaign(d, cs, e);
+  CHECK(f.calls.count(busy.string()) == 0);
+  CHECK(first.runs[1].status == RunStatus::NotRun);
+  CHECK_THAT(first.runs[1].message, Catch::Contains("another process"));
+  CHECK(first.dataset.points.size() == d.points.size() - 1);
+  // Once the other process lets go (ends or dies), the point runs.
+  ::close(fd);
+  const CampaignOutcome second = run_campaign(d, cs, e);
+  CHECK(f.calls[busy.string()] == 1);
+  CHECK(second.dataset.points.size() == d.points.size());
 }

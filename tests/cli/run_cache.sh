@@ -2,7 +2,8 @@
 # The run cache outside the tree, end to end with the real DEM: a campaign writes its dataset
 # and run manifest into the default cache folder ($VIBCON_CACHE_DIR); `cache check` finds every
 # run; with the cache gone it names the missing runs and fails; `cache rebuild` reruns them from
-# the manifest alone and the rebuilt time series are byte for byte those of the first runs.
+# the manifest alone and the rebuilt time series are byte for byte those of the first runs; two
+# campaigns on one cache at once compute each point once.
 # Usage: run_cache.sh <vibcon executable>
 set -eu
 vibcon=$1
@@ -38,4 +39,16 @@ out=$("$vibcon" cache rebuild m.json -q 2>&1); rc=$?
 set -e
 [ "$rc" = 2 ] || fail "rebuild against an edited campaign exited $rc"
 grep -q "runs\[1\]" <<<"$out" || fail "rebuild does not name the changed run: $out"
+# Two campaigns on one cache at once: every point is computed by one of them only, and the
+# cache they leave holds every run once, as a manifest written afterwards checks.
+printf 'name = "pair"\nseed = 1\n[dem]\nduration_s = 0.01\nperiodic = true\nperiodic_pitches = 1\n' > p.toml
+printf 'periodic_width_mm = 0.4\nthreads = 1\n[defaults]\nbed_depth_mm = 0.6\n[[group]]\nname = "b"\n' >> p.toml
+printf 'points = [{amplitude_mm = 0.2}, {amplitude_mm = 0.3}, {amplitude_mm = 0.4}, {amplitude_mm = 0.5}]\n' >> p.toml
+"$vibcon" campaign p.toml -o p1.json > one.log &
+"$vibcon" campaign p.toml -o p2.json > two.log
+wait
+ran=$(cat one.log two.log | grep -c ' ran ' || true)
+[ "$ran" = 4 ] || fail "two campaigns on one cache ran $ran runs for 4 points: $(cat one.log two.log)"
+"$vibcon" campaign p.toml -o p3.json --manifest p3m.json --cached-only -q
+"$vibcon" cache check p3m.json | grep -q "4 runs, 4 match the cache" || fail "the shared cache after two campaigns"
 echo "run_cache: 1 passed, 0 failed"
