@@ -13,7 +13,18 @@ endif()
 option(VIBCON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VIBCON_BUILD_TESTS "Build the Catch2 test suite" ON)
 
+option(VIBCON_WERROR "Treat compiler warnings as errors (CI builds with it)" OFF)
+
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports -Wrestrict on std::string concatenation inside libstdc++'s own char_traits at
+# -O2 and above (GCC bug 105329, fixed in 13): a false positive, silenced for those versions only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(VIBCON_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(VIBCON_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
