@@ -141,30 +141,30 @@ Calibration read_calibration(const std::string& path, const Model& model) {
   try {
     j = nlohmann::json::parse(read_text_file(path));
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("--calibration " + path + ": not valid JSON: " + e.what());
+    throw InputError("calibration file " + path + ": not valid JSON: " + e.what());
   }
   if (!j.is_object() || j.value("format", "") != "vibcon-calibration")
-    throw InputError("--calibration " + path + ": not a vibcon calibration file (format)");
+    throw InputError("calibration file " + path + ": not a vibcon calibration file (format)");
   if (j.value("version", 0) != calibration_format_version)
-    throw InputError("--calibration " + path + ": version must be " + std::to_string(calibration_format_version));
+    throw InputError("calibration file " + path + ": version must be " + std::to_string(calibration_format_version));
   const std::string m = j.value("model", "");
   if (m != model.name())
-    throw InputError("--calibration " + path + ": calibrates model \"" + m + "\", not \"" + model.name() + "\"");
+    throw InputError("calibration file " + path + ": calibrates model \"" + m + "\", not \"" + model.name() + "\"");
   if (!j.contains("parameters") || !j.at("parameters").is_object())
-    throw InputError("--calibration " + path + ": parameters missing");
+    throw InputError("calibration file " + path + ": parameters missing");
   ParameterValues given;
   for (const auto& [name, value] : j.at("parameters").items()) {
-    if (!value.is_number()) throw InputError("--calibration " + path + " parameters." + name + ": must be a number");
+    if (!value.is_number()) throw InputError("calibration file " + path + " parameters." + name + ": must be a number");
     given[name] = value.get<double>();
   }
   Calibration c{m, path, path, {}, std::nullopt};
   try {
     c.parameters = resolve_parameters(model, given);
   } catch (const InputError& e) {
-    throw InputError("--calibration " + path + ": " + e.what());
+    throw InputError("calibration file " + path + ": " + e.what());
   }
   if (j.contains("calibrated_range"))
-    c.range = calibrated_range_from_json(j.at("calibrated_range"), "--calibration " + path);
+    c.range = calibrated_range_from_json(j.at("calibrated_range"), "calibration file " + path);
   return c;
 }
 

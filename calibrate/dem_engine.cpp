@@ -15,7 +15,7 @@ namespace lg = dem::liggghts;
 
 void check_engine_name(const std::string& name) {
   if (name != embedded_engine_name && name != liggghts_engine_name)
-    throw_bad_field("--engine", name, "must be embedded or liggghts");
+    throw_bad_field("engine", name, "must be embedded or liggghts");
 }
 
 DemEngine embedded_engine(DemRunner runner) {
@@ -32,7 +32,7 @@ DemEngine embedded_engine(DemRunner runner) {
 }
 
 DemEngine liggghts_engine(int ranks) {
-  if (ranks < 1 || ranks > 4096) throw_bad_field("--np", ranks, "must be in [1, 4096]");
+  if (ranks < 1 || ranks > 4096) throw_bad_field("mpi_ranks", ranks, "must be in [1, 4096]");
   DemEngine e;
   e.name = liggghts_engine_name;
   const lg::Toolchain tools = lg::find_toolchain();

@@ -15,17 +15,17 @@
 namespace vibcon::calibrate {
 
 void validate(const FitSettings& s) {
-  if (s.starts < 1 || s.starts > 100) throw_bad_field("--starts", s.starts, "must be in [1, 100]");
-  if (s.global_evaluations < 0) throw_bad_field("--global-evaluations", s.global_evaluations, "must be >= 0");
-  if (s.local_evaluations < 0) throw_bad_field("--local-evaluations", s.local_evaluations, "must be >= 0");
+  if (s.starts < 1 || s.starts > 100) throw_bad_field("starts", s.starts, "must be in [1, 100]");
+  if (s.global_evaluations < 0) throw_bad_field("global_evaluations", s.global_evaluations, "must be >= 0");
+  if (s.local_evaluations < 0) throw_bad_field("local_evaluations", s.local_evaluations, "must be >= 0");
   if (s.global_evaluations + s.local_evaluations < 1)
-    throw InputError("--global-evaluations and --local-evaluations are both 0: nothing would be fitted");
+    throw InputError("global_evaluations and local_evaluations are both 0: nothing would be fitted");
   if (s.global_algorithm != "crs2" && s.global_algorithm != "direct" && s.global_algorithm != "isres")
-    throw InputError("--global " + s.global_algorithm + ": must be crs2, direct or isres");
+    throw InputError("global_algorithm = " + s.global_algorithm + ": must be crs2, direct or isres");
   if (s.local_algorithm != "bobyqa" && s.local_algorithm != "sbplx")
-    throw InputError("--local " + s.local_algorithm + ": must be bobyqa or sbplx");
-  require_in_open("--xtol", s.relative_x_tolerance, 0.0, 1.0);
-  if (s.threads < 1 || s.threads > 256) throw_bad_field("--threads", s.threads, "must be in [1, 256]");
+    throw InputError("local_algorithm = " + s.local_algorithm + ": must be bobyqa or sbplx");
+  require_in_open("relative_x_tolerance", s.relative_x_tolerance, 0.0, 1.0);
+  if (s.threads < 1 || s.threads > 256) throw_bad_field("threads", s.threads, "must be in [1, 256]");
 }
 
 std::vector<Prediction> predict_points(const Model& model, const ParameterValues& values,

@@ -11,13 +11,13 @@
 namespace vibcon::calibrate {
 
 void validate(const ObjectiveSettings& s) {
-  require_positive("--velocity-floor-mm-s", units::m_to_mm(s.velocity_floor_m_s));
-  require_non_negative("--state-penalty", s.state_penalty);
-  require_positive("state velocity scale", s.state_velocity_scale_m_s);
-  require_non_negative("--dem-weight", s.dem_weight);
-  require_non_negative("--experiment-weight", s.experiment_weight);
+  require_positive("velocity_floor_mm_s", units::m_to_mm(s.velocity_floor_m_s));
+  require_non_negative("state_penalty", s.state_penalty);
+  require_positive("state_velocity_scale_mm_s", units::m_to_mm(s.state_velocity_scale_m_s));
+  require_non_negative("dem_weight", s.dem_weight);
+  require_non_negative("experiment_weight", s.experiment_weight);
   if (s.dem_weight == 0.0 && s.experiment_weight == 0.0)
-    throw InputError("--dem-weight and --experiment-weight are both 0: nothing to fit");
+    throw InputError("dem_weight and experiment_weight are both 0: nothing to fit");
 }
 
 std::vector<ResidualSlot> residual_layout(const std::vector<DataPoint>& points) {

@@ -149,7 +149,7 @@ VerifySummary summarize_rows(const std::string& model, const std::string& calibr
 void check_gamma_band_edges(const std::vector<double>& edges) {
   for (size_t i = 0; i < edges.size(); ++i)
     if (!std::isfinite(edges[i]) || edges[i] <= 0.0 || (i > 0 && edges[i] <= edges[i - 1]))
-      throw InputError("--gamma-bands: edges must be finite, > 0 and increasing (got " +
+      throw InputError("gamma_bands: edges must be finite, > 0 and increasing (got " +
                        std::to_string(edges[i]) + " at position " + std::to_string(i + 1) + ")");
 }
 

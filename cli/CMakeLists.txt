@@ -10,6 +10,7 @@ add_executable(vibcon
   main.cpp
   model_options.cpp
   models_command.cpp
+  option_names.cpp
   optimize_command.cpp
   predict_command.cpp
   result_output.cpp

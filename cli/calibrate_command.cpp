@@ -8,6 +8,7 @@
 #include "calibrate/calibration_file.hpp"
 #include "core/text_hash.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_names.hpp"
 #include "core/input_error.hpp"
 #include "core/progress.hpp"
 #include "core/text_file.hpp"
@@ -135,8 +136,15 @@ void run(CalibrateOptionsCli& o) {
   p.space = calibrate::make_parameter_space(model, o.free, o.bounds, o.fix);
   p.objective = o.objective;
   p.objective.velocity_floor_m_s = units::mm_to_m(o.velocity_floor_mm_s);
-  calibrate::validate(p.objective);
-  calibrate::validate(o.fit);
+  naming_options({{"velocity_floor_mm_s", "--velocity-floor-mm-s"}, {"state_penalty", "--state-penalty"},
+                  {"dem_weight", "--dem-weight"}, {"experiment_weight", "--experiment-weight"},
+                  {"starts", "--starts"}, {"global_evaluations", "--global-evaluations"},
+                  {"local_evaluations", "--local-evaluations"}, {"global_algorithm", "--global"},
+                  {"local_algorithm", "--local"}, {"relative_x_tolerance", "--xtol"}, {"threads", "--threads"}},
+                 [&] {
+                   calibrate::validate(p.objective);
+                   calibrate::validate(o.fit);
+                 });
   if (o.max_periods < 4 || o.max_periods > 100000) throw_bad_field("--max-periods", o.max_periods, "must be in [4, 100000]");
   p.predict.max_periods = o.max_periods;
   std::vector<std::string> left_out;

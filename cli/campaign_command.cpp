@@ -9,6 +9,7 @@
 #include "calibrate/campaign.hpp"
 #include "calibrate/run_manifest.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_names.hpp"
 #include "core/input_error.hpp"
 #include "core/progress.hpp"
 #include "core/run_cache_directory.hpp"
@@ -34,7 +35,7 @@ struct CampaignOptionsCli {
 };
 
 void check_engine_options(const CampaignOptionsCli& o) {
-  calibrate::check_engine_name(o.engine);
+  naming_options({{"engine", "--engine"}}, [&] { calibrate::check_engine_name(o.engine); });
   const bool liggghts = o.engine == calibrate::liggghts_engine_name;
   if (o.ranks && !liggghts) throw InputError("--np: MPI ranks belong to --engine liggghts (the embedded engine takes --threads)");
   if (o.threads != 0 && liggghts) throw InputError("--threads: OpenMP threads belong to the embedded engine (LIGGGHTS takes --np)");
@@ -50,9 +51,11 @@ void run(const CampaignOptionsCli& o) {
     calibrate::check_point_for_engine(o.engine, p.id, p.scenario, design.settings, design.run);
   if (!o.list) require_writable_output("--output", o.output);
   if (!o.list && !o.manifest.empty()) require_writable_output("--manifest", o.manifest);
-  const calibrate::DemEngine engine = o.engine == calibrate::liggghts_engine_name
-                                          ? calibrate::liggghts_engine(o.ranks.value_or(2))
-                                          : calibrate::embedded_engine();
+  calibrate::DemEngine engine;
+  naming_options({{"mpi_ranks", "--np"}}, [&] {
+    engine = o.engine == calibrate::liggghts_engine_name ? calibrate::liggghts_engine(o.ranks.value_or(2))
+                                                         : calibrate::embedded_engine();
+  });
   if (o.list) {
     for (const auto& p : design.points)
       std::printf("%-14s %-6s %s  %s\n", p.id.c_str(), calibrate::role_name(p.role),

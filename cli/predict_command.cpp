@@ -8,6 +8,7 @@
 
 #include "calibrate/dem_correction.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_names.hpp"
 #include "cli/model_options.hpp"
 #include "cli/result_output.hpp"
 #include "cli/scenario_options.hpp"
@@ -88,6 +89,7 @@ void run(const PredictOptionsCli& o) {
   po.relative_tolerance = o.tolerance;
   po.max_periods = o.max_periods;
   po.record_trajectory = !o.trajectory_csv.empty();
+  naming_options({{"relative_tolerance", "--tolerance"}, {"max_periods", "--max-periods"}}, [&] { validate(po); });
   const auto t0 = std::chrono::steady_clock::now();
   const Prediction p = model.predict(s, params, po);
   const double wall_ms =

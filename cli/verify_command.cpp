@@ -14,6 +14,7 @@
 #include "calibrate/dem_correction.hpp"
 #include "calibrate/verify.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_names.hpp"
 #include "cli/gnuplot.hpp"
 #include "core/input_error.hpp"
 #include "core/provenance.hpp"
@@ -107,7 +108,8 @@ nlohmann::json stats_json(const calibrate::VerifySummary& s) {
 
 void run(const VerifyOptionsCli& o) {
   if (o.data.empty()) throw InputError("--data: give at least one dataset");
-  calibrate::check_gamma_band_edges(o.gamma_bands);  // before any work or output
+  // Before any work or output.
+  naming_options({{"gamma_bands", "--gamma-bands"}}, [&] { calibrate::check_gamma_band_edges(o.gamma_bands); });
   std::vector<const Model*> models;
   for (const auto& name : o.models.empty() ? model_names() : o.models) models.push_back(&find_model(name));
   std::vector<calibrate::DataPoint> points;
