@@ -12,6 +12,7 @@ namespace {
 struct SavedContact {
   std::uint64_t key;  // (smaller id << 32) | larger id
   V3 xi;              // as seen from the smaller id
+  V3 rolling;         // as seen from the smaller id
 };
 
 std::uint64_t pair_key(std::int32_t a, std::int32_t b) {
@@ -26,9 +27,12 @@ std::vector<SavedContact> save_history(const Particles& p, const PairList& list)
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::int32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) {
       const V3 xi = list.xi[c];
-      if (xi.x == 0.0 && xi.y == 0.0 && xi.z == 0.0) continue;
+      const V3 rolling = list.rolling.size() == list.xi.size() ? list.rolling[c] : V3{};
+      if (xi.x == 0.0 && xi.y == 0.0 && xi.z == 0.0 && rolling.x == 0.0 && rolling.y == 0.0 &&
+          rolling.z == 0.0)
+        continue;
       const std::int32_t a = p.id[i], b = p.id[list.partner[c]];
-      saved.push_back({pair_key(a, b), a < b ? xi : -xi});
+      saved.push_back({pair_key(a, b), a < b ? xi : -xi, a < b ? rolling : -rolling});
     }
   }
   std::sort(saved.begin(), saved.end(),
@@ -165,6 +169,7 @@ void PairList::build(Particles& p, const PeriodicBox& box, double skin_m,
 
   // Restore the history of contacts that were live before the build.
   xi.assign(partner.size(), V3{});
+  rolling.assign(partner.size(), V3{});
   if (!saved.empty()) {
     for (std::size_t i = 0; i < n; ++i) {
       for (std::int32_t c = offset[i]; c < offset[i + 1]; ++c) {
@@ -172,7 +177,10 @@ void PairList::build(Particles& p, const PeriodicBox& box, double skin_m,
         const std::uint64_t key = pair_key(a, b);
         auto it = std::lower_bound(saved.begin(), saved.end(), key,
                                    [](const SavedContact& s, std::uint64_t k) { return s.key < k; });
-        if (it != saved.end() && it->key == key) xi[c] = a < b ? it->xi : -it->xi;
+        if (it != saved.end() && it->key == key) {
+          xi[c] = a < b ? it->xi : -it->xi;
+          rolling[c] = a < b ? it->rolling : -it->rolling;
+        }
       }
     }
   }

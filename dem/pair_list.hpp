@@ -1,7 +1,7 @@
 // Verlet pair list from linked cells. Each build wraps periodic positions, drops removed
 // particles, sorts the particles by cell (neighbours sit close in memory), lists every pair
 // closer than r_i + r_j + skin once (i < j, each row sorted by j: the canonical contact order)
-// and carries the tangential history of every live contact over by particle id.
+// and carries the tangential and rolling history of every live contact over by particle id.
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -35,8 +35,10 @@ class PairList {
 
   // Row i: pairs offset[i] .. offset[i+1]-1 with partners partner[c] > i.
   std::vector<std::int32_t> offset, partner;
-  // Tangential displacement of each pair's contact, as seen from its row particle i.
+  // Tangential displacement of each pair's contact, as seen from its row particle i, and its
+  // rolling history (the rolling law's; zero for a law without one), carried alike.
   std::vector<V3> xi;
+  std::vector<V3> rolling;
   // Transposed rows: the pairs in which particle k is the partner, in increasing i.
   std::vector<std::int32_t> t_offset, t_pair, t_row;
   std::uint64_t builds = 0;

@@ -35,6 +35,7 @@ void for_each_array(Particles& p, F&& f) {
   f(p.image_x, 1);
   f(p.wall_key, max_wall_contacts);
   f(p.wall_xi, max_wall_contacts);
+  f(p.wall_roll, max_wall_contacts);
 }
 }  // namespace
 

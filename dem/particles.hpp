@@ -26,9 +26,11 @@ struct Particles {
   std::vector<std::int32_t> id;
   std::vector<std::int32_t> image_x;  // periodic wraps in x, to unwrap displacements
   std::vector<double> ref_x, ref_y, ref_z;  // position at the last neighbour-list build
-  // Wall-contact history: key of each wall feature touched, and its tangential displacement.
+  // Wall-contact history: key of each wall feature touched, its tangential displacement and its
+  // rolling history (the rolling law's, zero for a law without one).
   std::vector<std::int64_t> wall_key;  // max_wall_contacts per particle, -1 = empty
   std::vector<V3> wall_xi;
+  std::vector<V3> wall_roll;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
