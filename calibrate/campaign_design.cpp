@@ -15,6 +15,7 @@
 #include "core/scenario_io.hpp"
 #include "core/toml_reader.hpp"
 #include "core/units.hpp"
+#include "dem/settings_table.hpp"
 
 namespace vibcon::calibrate {
 
@@ -60,23 +61,9 @@ nlohmann::json override_table(const toml::value& t, const std::string& where) {
   return j;
 }
 
+// The DEM settings come from their table (dem/settings_table.hpp); the run's own keys follow.
 void read_dem_table(TomlTable t, dem::DemSettings& d, dem::RunOptions& o) {
-  d.rayleigh_fraction = t.number("rayleigh_fraction", d.rayleigh_fraction);
-  d.time_step_s = t.number("time_step_s", d.time_step_s);
-  d.min_steps_per_contact = t.number("min_steps_per_contact", d.min_steps_per_contact);
-  d.skin_fraction = t.number("skin_fraction", d.skin_fraction);
-  d.max_overlap_fraction = t.number("max_overlap_fraction", d.max_overlap_fraction);
-  d.rolling_model = dem::rolling_model_from_name(t.string("rolling_model", dem::rolling_model_name(d.rolling_model)));
-  d.hopper_radius_m = units::mm_to_m(t.number("hopper_radius_mm", units::m_to_mm(d.hopper_radius_m)));
-  d.hopper_max_height_m = units::mm_to_m(t.number("hopper_max_height_mm", units::m_to_mm(d.hopper_max_height_m)));
-  d.hopper_center_x_m = units::mm_to_m(t.number("hopper_center_x_mm", units::m_to_mm(d.hopper_center_x_m)));
-  d.settle_ke_ratio = t.number("settle_ke_ratio", d.settle_ke_ratio);
-  d.settle_hold_time_s = t.number("settle_hold_time_s", d.settle_hold_time_s);
-  d.settle_max_time_s = t.number("settle_max_time_s", d.settle_max_time_s);
-  d.periodic = t.boolean("periodic", d.periodic);
-  d.periodic_pitches = static_cast<int>(t.integer("periodic_pitches", d.periodic_pitches));
-  d.periodic_width_m = units::mm_to_m(t.number("periodic_width_mm", units::m_to_mm(d.periodic_width_m)));
-  d.transient_periods = static_cast<int>(t.integer("transient_periods", d.transient_periods));
+  dem::read_dem_settings(t, d);
   o.duration_s = t.number("duration_s", o.duration_s);
   o.output_interval_s = t.number("output_interval_s", o.output_interval_s);
   o.checkpoint_interval_s = t.number("checkpoint_interval_s", o.checkpoint_interval_s);
@@ -171,7 +158,11 @@ CampaignDesign read_campaign_checked(const std::string& path) {
       p.overrides = fixed;
       p.overrides.update(own[i]);
       p.scenario = apply_overrides(c.base, p.overrides, where + " point " + p.id);
-      dem::validate(c.settings, p.scenario);
+      try {
+        dem::validate(c.settings, p.scenario);
+      } catch (const InputError& e) {
+        throw InputError(path + " point " + p.id + ": " + e.what());
+      }
       c.points.push_back(std::move(p));
     }
   }

@@ -12,6 +12,7 @@
 #include "core/units.hpp"
 #include "dem/run.hpp"
 #include "dem/settings.hpp"
+#include "dem/settings_table.hpp"
 
 namespace vibcon::cli {
 
@@ -21,14 +22,60 @@ struct DemOptionsCli {
   ScenarioOptions scenario;
   EngineOptions engine;
   dem::RunOptions run;
-  dem::DemSettings settings;
-  std::string rolling_model = "relative_spin";
+  dem::DemSettings settings;  // filled by the options generated from the settings table
   std::optional<int> particles;
   std::optional<double> diameter_min_mm, diameter_max_mm, cover_height_mm;
   bool discharge_open = false;
-  double hopper_radius_mm = 1.0, hopper_height_mm = 20.0, hopper_center_x_mm = 0.0;
-  double periodic_width_mm = 1.0;
 };
+
+// Library messages name the [dem] keys; here the values came from options.
+std::string cli_names(const std::string& message) {
+  static const std::pair<const char*, const char*> run_keys[] = {
+      {"[dem] duration_s", "--duration-s"},
+      {"[dem] output_interval_s", "--output-interval-s"},
+      {"[dem] vtk_interval_s", "--vtk-interval-s"},
+      {"[dem] checkpoint_interval_s", "--checkpoint-interval-s"},
+      {"[dem] threads", "--threads"},
+      {"output directory", "--output-dir"},
+      {"resume and a settled state", "--resume and --settled"}};
+  std::string m = dem::with_cli_option_names(message);
+  for (const auto& [key, option] : run_keys)
+    if (const auto at = m.find(key); at != std::string::npos) m.replace(at, std::string(key).size(), option);
+  return m;
+}
+
+// One option per entry of the settings table, writing into d.
+void add_settings_options(CLI::App& cmd, dem::DemSettings& d, const char* group) {
+  const dem::DemSettings defaults{};
+  for (const dem::DemSettingEntry& e : dem::dem_settings_table()) {
+    const std::string name = "--" + e.option;
+    CLI::Option* opt = nullptr;
+    switch (e.kind) {
+      case dem::SettingKind::Flag:
+        opt = cmd.add_flag_callback(name, [&d, &e] { e.set(d, 1.0); }, e.help);
+        break;
+      case dem::SettingKind::Name:
+        opt = cmd.add_option_function<std::string>(name, [&d, &e](const std::string& v) {
+                    try {
+                      e.set_name(d, v);
+                    } catch (const InputError& x) {
+                      throw InputError(cli_names(x.what()));
+                    }
+                  }, e.help)
+                  ->default_str(e.get_name(defaults));
+        break;
+      case dem::SettingKind::Integer:
+        opt = cmd.add_option_function<int>(name, [&d, &e](int v) { e.set(d, v); }, e.help)
+                  ->default_str(std::to_string(static_cast<int>(e.get(defaults))));
+        break;
+      case dem::SettingKind::Number:
+        opt = cmd.add_option_function<double>(name, [&d, &e](double v) { e.set(d, v); }, e.help)
+                  ->default_str(format_number(e.get(defaults)));
+        break;
+    }
+    opt->group(group);
+  }
+}
 
 void run(DemOptionsCli& o) {
   Scenario s = build_scenario(o.scenario);
@@ -40,16 +87,15 @@ void run(DemOptionsCli& o) {
   if (o.diameter_max_mm) s.bed.diameter_max_m = units::mm_to_m(*o.diameter_max_mm);
   if (o.cover_height_mm) s.trough.cover_height_m = units::mm_to_m(*o.cover_height_mm);
   if (o.discharge_open) s.trough.discharge_open = true;
-  dem::DemSettings& d = o.settings;
-  d.rolling_model = dem::rolling_model_from_name(o.rolling_model);
-  d.hopper_radius_m = units::mm_to_m(o.hopper_radius_mm);
-  d.hopper_max_height_m = units::mm_to_m(o.hopper_height_mm);
-  d.hopper_center_x_m = units::mm_to_m(o.hopper_center_x_mm);
-  d.periodic_width_m = units::mm_to_m(o.periodic_width_mm);
+  const dem::DemSettings& d = o.settings;
 
   validate(o.engine);
-  const nlohmann::json r =
-      o.engine.engine == "liggghts" ? run_liggghts_engine(s, d, o.run, o.engine) : dem::run_dem(s, d, o.run);
+  nlohmann::json r;
+  try {
+    r = o.engine.engine == "liggghts" ? run_liggghts_engine(s, d, o.run, o.engine) : dem::run_dem(s, d, o.run);
+  } catch (const InputError& e) {
+    throw InputError(cli_names(e.what()));
+  }
   if (o.run.quiet || r.is_null()) return;
   std::printf("vibcon dem: scenario %s, A = %.4g mm, f = %.4g Hz, %d particles, %.4g s vibrated\n",
               s.name.c_str(), units::m_to_mm(s.drive.amplitude_m()), s.drive.frequency_hz(),
@@ -95,24 +141,7 @@ void register_dem_command(CLI::App& app) {
   cmd->add_option("--cover-height-mm", o->cover_height_mm, "Cover plate height above the valley floor [mm], 0: none")->group(b);
   cmd->add_flag("--discharge-open", o->discharge_open, "Open +x end: particles leaving it are removed and counted")->group(b);
 
-  auto* n = "DEM numerics and preparation";
-  dem::DemSettings& d = o->settings;
-  cmd->add_option("--rayleigh-fraction", d.rayleigh_fraction, "Time step as a fraction of the Rayleigh step, eq. (10), in (0, 1)")->capture_default_str()->group(n);
-  cmd->add_option("--time-step-s", d.time_step_s, "Time step [s]; overrides --rayleigh-fraction when > 0")->group(n);
-  cmd->add_option("--min-steps-per-contact", d.min_steps_per_contact, "Refuse a step unless a Hertz contact at the expected impact speed spans this many")->capture_default_str()->group(n);
-  cmd->add_option("--skin-fraction", d.skin_fraction, "Verlet skin / largest diameter, in (0, 2)")->capture_default_str()->group(n);
-  cmd->add_option("--max-overlap-fraction", d.max_overlap_fraction, "Blow-up limit: overlap / radius, in (0, 1)")->capture_default_str()->group(n);
-  cmd->add_option("--rolling-model", o->rolling_model, "relative_spin or own_spin (EDEM constant directional torque)")->capture_default_str()->group(n);
-  cmd->add_option("--hopper-radius-mm", o->hopper_radius_mm, "Hopper radius [mm]")->capture_default_str()->group(n);
-  cmd->add_option("--hopper-height-mm", o->hopper_height_mm, "Largest hopper height [mm]")->capture_default_str()->group(n);
-  cmd->add_option("--hopper-center-x-mm", o->hopper_center_x_mm, "Hopper axis position along the trough [mm]")->capture_default_str()->group(n);
-  cmd->add_option("--settle-ke-ratio", d.settle_ke_ratio, "Settled when mean kinetic energy per particle < this * m g d")->capture_default_str()->group(n);
-  cmd->add_option("--settle-max-time-s", d.settle_max_time_s, "Give up settling after this time [s]")->capture_default_str()->group(n);
-  cmd->add_flag("--periodic", d.periodic, "Periodic cell (x over whole fin pitches, y over --periodic-width-mm) with a uniform bed of --bed-depth-mm")->group(n);
-  cmd->add_option("--periodic-pitches", d.periodic_pitches, "Fin pitches in the periodic cell, >= 1")->capture_default_str()->group(n);
-  cmd->add_option("--periodic-width-mm", o->periodic_width_mm, "Width of the periodic cell [mm]")->capture_default_str()->group(n);
-  cmd->add_option("--transient-periods", d.transient_periods, "Drive periods left out of the v_c statistics, >= 0")->capture_default_str()->group(n);
-  cmd->add_option("--drive-ramp-periods", d.drive_ramp_periods, "Soft start: the amplitude rises linearly from 0 over this many periods, >= 0 (0: full amplitude at t = 0)")->capture_default_str()->group(n);
+  add_settings_options(*cmd, o->settings, "DEM numerics, preparation and contact laws");
   cmd->callback([o] { run(*o); });
 }
 

@@ -8,6 +8,7 @@ add_library(vibcon_dem
   pair_list.cpp
   particles.cpp
   settings.cpp
+  settings_table.cpp
   system.cpp
   time_step.cpp
   vtk_writer.cpp

@@ -18,12 +18,14 @@ double damping_factor_for_restitution(double e) {
 
 ContactConstants particle_particle_constants(const Material& m) {
   return {m.effective_youngs_pp(), m.effective_shear_pp(),
-          damping_factor_for_restitution(m.restitution_pp), m.friction_pp, m.rolling_pp};
+          damping_factor_for_restitution(m.restitution_pp), m.friction_pp, m.rolling_pp,
+          m.restitution_pp};
 }
 
 ContactConstants particle_wall_constants(const Material& m) {
   return {m.effective_youngs_pw(), m.effective_shear_pw(),
-          damping_factor_for_restitution(m.restitution_pw), m.friction_pw, m.rolling_pw};
+          damping_factor_for_restitution(m.restitution_pw), m.friction_pw, m.rolling_pw,
+          m.restitution_pw};
 }
 
 }  // namespace vibcon::dem

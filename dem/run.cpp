@@ -31,14 +31,15 @@ namespace vibcon::dem {
 namespace fs = std::filesystem;
 
 void validate(const RunOptions& o) {
-  require_positive("--duration-s", o.duration_s);
-  if (o.output_dir.empty()) throw InputError("--output-dir: must be given");
-  require_positive("--output-interval-s", o.output_interval_s);
-  require_non_negative("--vtk-interval-s", o.vtk_interval_s);
-  require_non_negative("--checkpoint-interval-s", o.checkpoint_interval_s);
-  if (o.threads < 1 || o.threads > 256) throw_bad_field("--threads", o.threads, "must be in [1, 256]");
+  // Named by their [dem] keys (campaign files); `vibcon dem` turns them into its options.
+  require_positive("[dem] duration_s", o.duration_s);
+  if (o.output_dir.empty()) throw InputError("output directory: must be given");
+  require_positive("[dem] output_interval_s", o.output_interval_s);
+  require_non_negative("[dem] vtk_interval_s", o.vtk_interval_s);
+  require_non_negative("[dem] checkpoint_interval_s", o.checkpoint_interval_s);
+  if (o.threads < 1 || o.threads > 256) throw_bad_field("[dem] threads", o.threads, "must be in [1, 256]");
   if (o.resume && !o.settled_path.empty())
-    throw InputError("--resume and --settled exclude each other (a resumed run has its own state)");
+    throw InputError("resume and a settled state exclude each other (a resumed run has its own state)");
 }
 
 

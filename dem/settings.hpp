@@ -4,7 +4,7 @@
 #pragma once
 #include <string>
 
-#include "dem/contact_law.hpp"
+#include "dem/contact_law_parts.hpp"
 
 namespace vibcon {
 struct Scenario;
@@ -44,9 +44,21 @@ struct DemSettings {
   // Soft start: the drive's amplitude rises linearly from 0 over this many periods; 0 starts
   // at full amplitude (a velocity jump of A omega at t = 0, as the models assume).
   double drive_ramp_periods = 0.0;
+
+  // The contact laws by name (dem/laws/registry.hpp; the first of each list is the default)
+  // and the coefficients of their parameters, by [dem] key.
+  std::string normal_law = "hertz";
+  std::string tangential_law = "mindlin";
+  std::string rolling_law = "constant_torque";
+  std::string cohesion_law = "none";
+  LawCoefficients law_coefficients;
 };
 
+// Range checks of every setting (messages name the [dem] key) and of the set-up against the
+// scenario; unknown law names are refused with the list of valid ones.
 void validate(const DemSettings& d, const Scenario& s);
+// The range checks of the settings table alone (dem/settings_table.cpp).
+void check_ranges(const DemSettings& d);
 const char* rolling_model_name(RollingModel m);
 RollingModel rolling_model_from_name(const std::string& name);  // InputError when unknown
 
@@ -54,6 +66,8 @@ RollingModel rolling_model_from_name(const std::string& name);  // InputError wh
 
 #include <nlohmann/json.hpp>
 namespace vibcon::dem {
-// Every setting, with its unit in its key, for result files and set-up hashes.
+// Every setting, with its unit in its key, for result files and set-up hashes: the settings
+// older than the contact-law choice always, the newer ones only where they differ from their
+// default (so a run at the defaults keeps the hash it had before they existed).
 nlohmann::json settings_to_json(const DemSettings& d);
 }  // namespace vibcon::dem

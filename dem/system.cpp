@@ -94,8 +94,15 @@ DemSystem::DemSystem(const Scenario& s, const DemSettings& d, double time_step_s
       walls_(s, d.periodic),
       pp_(particle_particle_constants(s.material)),
       pw_(particle_wall_constants(s.material)),
+      normal_law_(NormalLaws::index_of(d.normal_law)),
+      tangential_law_(TangentialLaws::index_of(d.tangential_law)),
+      rolling_law_(RollingLaws::index_of(d.rolling_law)),
+      cohesion_law_(CohesionLaws::index_of(d.cohesion_law)),
       gravity_{s.gravity_along(), 0.0, s.gravity_normal()},
       skin_m_(d.skin_fraction * s.bed.diameter_max_m) {
+  if (normal_law_ == NormalLaws::size || tangential_law_ == TangentialLaws::size ||
+      rolling_law_ == RollingLaws::size || cohesion_law_ == CohesionLaws::size)
+    throw std::invalid_argument("DemSystem: unknown contact law (validate the settings first)");
   if (d.periodic) {
     const double pitch = s.trough.fins.is_smooth() ? 1e-3 : s.trough.fins.pitch_m();
     box_.periodic_x = box_.periodic_y = true;
@@ -136,6 +143,23 @@ void DemSystem::fail(std::size_t i, const std::string& what, const std::string& 
 }
 
 void DemSystem::compute_forces(double history_dt) {
+  NormalLaws::dispatch(normal_law_, [&](auto n) {
+    TangentialLaws::dispatch(tangential_law_, [&](auto t) {
+      RollingLaws::dispatch(rolling_law_, [&](auto r) {
+        CohesionLaws::dispatch(cohesion_law_, [&](auto c) {
+          using Laws = ContactLaws<typename decltype(n)::type, typename decltype(t)::type,
+                                   typename decltype(r)::type, typename decltype(c)::type>;
+          compute_forces_with<Laws>(history_dt);
+        });
+      });
+    });
+  });
+}
+
+template <class Laws>
+void DemSystem::compute_forces_with(double history_dt) {
+  using Rolling = typename Laws::Rolling;
+  constexpr bool rolling_history = Rolling::has_history;
   Particles& p = particles_;
   const long n = static_cast<long>(p.size());
   const double t = time();
@@ -143,10 +167,10 @@ void DemSystem::compute_forces(double history_dt) {
   const V3 wall_v{trough_vx(t), 0.0, trough_vz(t)};
   const double dt = dt_;
   const double max_frac = settings_.max_overlap_fraction;
-  const bool relative_spin = settings_.rolling_model == RollingModel::RelativeSpin;
   const bool per_x = box_.periodic_x, per_y = box_.periodic_y;
   const double lx = box_.length_x, ly = box_.length_y;
-  const ContactConstants pp = pp_, pw = pw_;
+  const LawInputs in{settings_.law_coefficients, settings_.rolling_model};
+  const Laws pp = Laws::make(pp_, in), pw = Laws::make(pw_, in);
 
   // Pair contacts: each pair writes only its own slots. Raw pointers captured by value, so
   // that stores through one array do not force reloads of every other array's base.
@@ -158,6 +182,7 @@ void DemSystem::compute_forces(double history_dt) {
   const double *radius = p.radius.data(), *mass = p.mass.data(), *inv_inertia = p.inv_inertia.data();
   const std::int32_t *offset = pairs_.offset.data(), *partner = pairs_.partner.data();
   V3* history = pairs_.xi.data();
+  V3* roll_history = pairs_.rolling.data();
   V3 *pair_force = pair_force_.data(), *pair_torque_i = pair_torque_i_.data(),
      *pair_torque_j = pair_torque_j_.data();
   double* pair_normal = pair_normal_.data();
@@ -182,6 +207,7 @@ void DemSystem::compute_forces(double history_dt) {
       const double d2 = norm2(dvec);
       if (d2 >= rs * rs) {
         history[c] = V3{};  // the contact ended: its history is reset
+        if constexpr (rolling_history) roll_history[c] = V3{};
         pair_force[c] = pair_torque_i[c] = pair_torque_j[c] = V3{};
         pair_normal[c] = 0.0;
         continue;
@@ -195,20 +221,12 @@ void DemSystem::compute_forces(double history_dt) {
       const double m_eff = mi * mj / (mi + mj);
       const V3 wj{wx[j], wy[j], wz[j]};
       const V3 v_rel = vi - V3{vx[j], vy[j], vz[j]} - cross(ri * wi + rj * wj, nrm);
-      const ContactForce cf = hertz_mindlin(pp, r_eff, m_eff, delta, nrm, v_rel, history[c], history_dt);
+      const ContactForce cf = pp.force(r_eff, m_eff, delta, nrm, v_rel, history[c], history_dt);
       const V3 arm = cross(nrm, cf.force);
       V3 ti = -ri * arm, tj = -rj * arm;
-      if (pp.rolling > 0.0) {
-        const double inv_ij = inv_inertia[j];
-        if (relative_spin) {
-          const V3 tr = rolling_torque(pp.rolling, cf.normal, ri, wi - wj, ri * inv_ii + rj * inv_ij, dt);
-          ti += tr;
-          tj -= (rj / ri) * tr;
-        } else {
-          ti += rolling_torque(pp.rolling, cf.normal, ri, wi, ri * inv_ii, dt);
-          tj += rolling_torque(pp.rolling, cf.normal, rj, wj, rj * inv_ij, dt);
-        }
-      }
+      const RollingContact q{cf.normal, cf.k_t, r_eff, ri, rj, inv_ii, inv_inertia[j], nrm, wi, wj, dt, history_dt};
+      V3 no_history{};
+      Rolling::pair(pp.rolling, q, rolling_history ? roll_history[c] : no_history, ti, tj);
       pair_force[c] = cf.force;
       pair_torque_i[c] = ti;
       pair_torque_j[c] = tj;
@@ -222,6 +240,7 @@ void DemSystem::compute_forces(double history_dt) {
   std::atomic<long> bad_wall{none}, degenerate{none};
   std::int64_t* wall_key = p.wall_key.data();
   V3* wall_xi = p.wall_xi.data();
+  V3* wall_roll = p.wall_roll.data();
   V3 *wall_force = wall_force_.data(), *wall_torque = wall_torque_.data();
   const TroughWalls& walls = walls_;
   parallel_for(n, threads_, [=, &bad_wall, &degenerate, &walls](long k) {
@@ -229,12 +248,14 @@ void DemSystem::compute_forces(double history_dt) {
     const V3 q{x[k] - X, y[k], z[k] - Z};
     std::int64_t* keys = &wall_key[k * max_wall_contacts];
     V3* xis = &wall_xi[k * max_wall_contacts];
+    V3* rolls = &wall_roll[k * max_wall_contacts];
     // Most particles touch no wall: clear a stale history once and skip the rest.
     auto no_contact = [&] {
       if (keys[0] != -1)
         for (int s = 0; s < max_wall_contacts; ++s) {
           keys[s] = -1;
           xis[s] = V3{};
+          if constexpr (rolling_history) rolls[s] = V3{};
         }
       wall_force[k] = wall_torque[k] = V3{};
     };
@@ -250,26 +271,33 @@ void DemSystem::compute_forces(double history_dt) {
     }
     std::int64_t new_keys[max_wall_contacts];
     V3 new_xi[max_wall_contacts];
+    V3 new_roll[rolling_history ? max_wall_contacts : 1];
     V3 f{}, tq{};
     const V3 v{vx[k], vy[k], vz[k]}, w{wx[k], wy[k], wz[k]};
     for (int a = 0; a < m; ++a) {
-      V3 xi{};
+      V3 xi{}, roll{};
       for (int s = 0; s < max_wall_contacts && keys[s] != -1; ++s)
-        if (keys[s] == wc[a].key) xi = xis[s];
+        if (keys[s] == wc[a].key) {
+          xi = xis[s];
+          if constexpr (rolling_history) roll = rolls[s];
+        }
       if (wc[a].overlap > max_frac * r) flag_min(bad_wall, k);
       const V3 nrm = wc[a].normal;
       const V3 v_rel = v - wall_v - r * cross(w, nrm);
-      const ContactForce cf = hertz_mindlin(pw, r, mass[k], wc[a].overlap, nrm, v_rel, xi, history_dt);
+      const ContactForce cf = pw.force(r, mass[k], wc[a].overlap, nrm, v_rel, xi, history_dt);
       f += cf.force;
       tq += -r * cross(nrm, cf.force);
-      tq += rolling_torque(pw.rolling, cf.normal, r, w, r * inv_inertia[k], dt);
+      const RollingContact q{cf.normal, cf.k_t, r, r, 0.0, inv_inertia[k], 0.0, nrm, w, V3{}, dt, history_dt};
+      tq += Rolling::wall(pw.rolling, q, roll);
       new_keys[a] = wc[a].key;
       new_xi[a] = xi;
+      if constexpr (rolling_history) new_roll[a] = roll;
     }
     // Slots are filled from the front, so the first empty one ends the old list.
     for (int s = 0; s < max_wall_contacts && (s < m || keys[s] != -1); ++s) {
       keys[s] = s < m ? new_keys[s] : -1;
       xis[s] = s < m ? new_xi[s] : V3{};
+      if constexpr (rolling_history) rolls[s] = s < m ? new_roll[s] : V3{};
     }
     wall_force[k] = f;
     wall_torque[k] = tq;

@@ -125,7 +125,10 @@ class DemSystem {
   };
   DriftOutcome kick_and_drift();
   void rebuild(const std::vector<char>* keep);
+  // Resolves the chosen laws (once per call) and runs the loop compiled for them.
   void compute_forces(double history_dt);
+  template <class Laws>
+  void compute_forces_with(double history_dt);
   void gather_and_kick();
   [[noreturn]] void fail(std::size_t i, const std::string& what, const std::string& cause) const;
 
@@ -134,6 +137,7 @@ class DemSystem {
   double dt_;
   TroughWalls walls_;
   ContactConstants pp_, pw_;
+  std::size_t normal_law_ = 0, tangential_law_ = 0, rolling_law_ = 0, cohesion_law_ = 0;
   V3 gravity_;
   PeriodicBox box_;
   double skin_m_;

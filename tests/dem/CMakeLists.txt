@@ -1,11 +1,14 @@
 vibcon_add_test_suite(dem_tests
   contact_test.cpp
+  contact_laws_test.cpp
   conservation_test.cpp
   incline_test.cpp
   run_test.cpp
   walls_test.cpp
   output_test.cpp
   LIBS vibcon_dem)
+# The golden forces of the contact laws sit beside the tests.
+target_compile_definitions(dem_tests PRIVATE DEM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The LIGGGHTS engine; its tests say "SKIPPED: LIGGGHTS not installed" where it is absent.
 if(TARGET vibcon_dem_liggghts)
