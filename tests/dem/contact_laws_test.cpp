@@ -393,7 +393,9 @@ TEST_CASE("a [dem] table sets the laws and their coefficients; the CLI names its
 
   const toml::value bad = parse_toml("[dem]\nrolling_law = \"spring\"\n");
   TomlTable tb(bad.at("dem"), "c.toml", "dem");
-  CHECK_THROWS_WITH(read_dem_settings(tb, d), Contains("[dem] rolling_law") && Contains("constant_torque or epsd"));
+  // Read from a file, the message names the file and the key.
+  CHECK_THROWS_WITH(read_dem_settings(tb, d),
+                    Contains("c.toml") && Contains("rolling_law") && Contains("constant_torque or epsd"));
 
   CHECK(with_cli_option_names("[dem] periodic_pitches = 0: must be >= 1") == "--periodic-pitches = 0: must be >= 1");
   CHECK(with_cli_option_names("[dem] hopper_max_height_mm = -1: must be > 0") == "--hopper-height-mm = -1: must be > 0");
