@@ -30,6 +30,11 @@ void refuse_unsupported(const DemSettings& d, const RunOptions& o) {
     throw InputError("--rolling-model " + std::string(rolling_model_name(d.rolling_model)) +
                      ": LIGGGHTS' constant-torque model (cdt) acts on the relative spin; use relative_spin");
   if (o.resume) throw InputError("--resume: not available with --engine liggghts (rerun the case)");
+  // LIGGGHTS names hertz/hooke, mindlin (tangential history), cdt/epsd2 and no cohesion.
+  if (d.tangential_law != "mindlin")
+    throw InputError("[dem] tangential_law = \"" + d.tangential_law + "\": the LIGGGHTS deck has tangential history (mindlin) only");
+  if (d.cohesion_law != "none")
+    throw InputError("[dem] cohesion_law = \"" + d.cohesion_law + "\": the LIGGGHTS deck maps no cohesion law yet");
   if (d.drive_ramp_periods > 0.0)
     throw InputError("--drive-ramp-periods = " + std::to_string(d.drive_ramp_periods) +
                      ": the LIGGGHTS deck drives the mesh at full amplitude from t = 0; use 0 with --engine liggghts");
@@ -84,7 +89,9 @@ CasePlan plan_case(const Scenario& s, const DemSettings& d, const RunOptions& o)
   // Rolling friction. LIGGGHTS' cdt torque is mu_r k_n delta R* with R* = R_i R_j / (R_i + R_j)
   // for a pair and R_i for a wall; the paper's (EDEM's) torque on i is mu_r F_n R_i. Equal
   // torques need mu_r * (R_i + R_j) / R_j: 2 mu_r for equal spheres, taken at the mean size.
-  p.rolling_pp = 2.0 * s.material.rolling_pp;
+  // cdt's torque is mu_r R* |F_n| where EDEM's is mu_r R_i |F_n|: R* = R_i / 2 for equal
+  // spheres. The elastic-plastic spring caps at mu_r R* |F_n| in both engines.
+  p.rolling_pp = d.rolling_law == "epsd" ? s.material.rolling_pp : 2.0 * s.material.rolling_pp;
   p.rolling_pw = s.material.rolling_pw;
 
   // A chunk never outlasts the settling limit, so a short limit (a benchmark) stays short.

@@ -8,6 +8,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "dem/laws/registry.hpp"
+
 namespace vibcon::dem::liggghts {
 
 namespace {
@@ -102,13 +104,22 @@ std::string deck_physics(const Scenario& s, const DemSettings& d, double time_st
     // 80 mm trough, and a moving mesh then costs about 1 ms a step however few particles.
     << "neigh_modify delay 0 binsize " << 2.0 * d_max << "\n\n";
 
-  o << "# Material (Table 3); Hertz with tangential history, constant-torque rolling friction.\n"
+  // The contact laws as LIGGGHTS names them (case.cpp refuses the ones it has no name for).
+  const bool hooke = d.normal_law == "hooke", epsd = d.rolling_law == "epsd";
+  const std::string model = std::string("model ") + (hooke ? "hooke" : "hertz") +
+                            " tangential history rolling_friction " + (epsd ? "epsd2" : "cdt");
+  if (hooke)
+    o << "# Linear spring from the Hertz overlap at the characteristic velocity (normal_law = hooke).\n"
+      << "fix m0 all property/global characteristicVelocity scalar "
+      << d.law_coefficients.get(HookeNormal::parameters[0]) << "\n";
+  o << "# Material (Table 3); " << (hooke ? "Hooke" : "Hertz") << " with tangential history, "
+    << (epsd ? "elastic-plastic spring (epsd2)" : "constant-torque") << " rolling friction.\n"
     << "fix m1 all property/global youngsModulus peratomtype " << m.particle_youngs_pa() << ' ' << m.wall_youngs_pa() << "\n"
     << "fix m2 all property/global poissonsRatio peratomtype " << m.particle_poisson << ' ' << m.wall_poisson << "\n"
     << "fix m3 all property/global coefficientRestitution peratomtypepair " << pair_table(m.restitution_pp, m.restitution_pw) << "\n"
     << "fix m4 all property/global coefficientFriction peratomtypepair " << pair_table(m.friction_pp, m.friction_pw) << "\n"
     << "fix m5 all property/global coefficientRollingFriction peratomtypepair " << pair_table(p.rolling_pp, p.rolling_pw) << "\n"
-    << "pair_style gran model hertz tangential history rolling_friction cdt\npair_coeff * *\n"
+    << "pair_style gran " << model << "\npair_coeff * *\n"
     << "timestep " << time_step_s << "\n"
     << "fix gravity all gravity " << g << " vector " << (g > 0 ? s.gravity_along() / g : 0.0) << " 0 "
     << (g > 0 ? s.gravity_normal() / g : -1.0) << "\n\n";
@@ -116,7 +127,7 @@ std::string deck_physics(const Scenario& s, const DemSettings& d, double time_st
   o << "# Trough surfaces from the fin profile.\n";
   for (const std::string& id : mesh_ids)
     o << "fix " << id << " all mesh/surface file meshes/" << id << ".stl type 2\n";
-  o << "fix walls all wall/gran model hertz tangential history rolling_friction cdt mesh n_meshes "
+  o << "fix walls all wall/gran " << model << " mesh n_meshes "
     << mesh_ids.size() << " meshes";
   for (const std::string& id : mesh_ids) o << ' ' << id;
   o << "\n\n";

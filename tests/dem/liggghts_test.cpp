@@ -223,3 +223,30 @@ TEST_CASE("sphere-on-floor restitution through LIGGGHTS matches the embedded eng
   CHECK(e_liggghts == Approx(e_embedded).epsilon(0.05));
   fs::remove_all(dir);
 }
+
+TEST_CASE("the deck names the chosen contact laws as LIGGGHTS does", "[dem][liggghts]") {
+  // Only the deck text: no LIGGGHTS needed.
+  const Scenario s = tiny_scenario();
+  lg::CasePlan p;
+  p.time_step_s = 1e-7;
+  p.wall_top_m = 2e-3;
+  const std::string hertz = lg::deck_preamble(s, DemSettings{}, p, {"floor"});
+  CHECK(hertz.find("pair_style gran model hertz tangential history rolling_friction cdt\n") != std::string::npos);
+  CHECK(hertz.find("wall/gran model hertz tangential history rolling_friction cdt mesh") != std::string::npos);
+  CHECK(hertz.find("characteristicVelocity") == std::string::npos);
+  DemSettings d;
+  d.normal_law = "hooke";
+  d.rolling_law = "epsd";
+  d.law_coefficients.set("hooke_characteristic_velocity_m_s", 0.25);
+  const std::string hooke = lg::deck_preamble(s, d, p, {"floor"});
+  CHECK(hooke.find("pair_style gran model hooke tangential history rolling_friction epsd2\n") != std::string::npos);
+  CHECK(hooke.find("wall/gran model hooke tangential history rolling_friction epsd2 mesh") != std::string::npos);
+  CHECK(hooke.find("property/global characteristicVelocity scalar 0.25\n") != std::string::npos);
+  // The spring's cap is mu_r R* |F_n| in both engines: the coefficient goes over as given.
+  RunOptions o;
+  o.output_dir = "unused";
+  o.duration_s = 0.01;
+  const Scenario paper = paper_scenario();
+  CHECK(lg::plan_case(paper, d, o).rolling_pp == paper.material.rolling_pp);
+  CHECK(lg::plan_case(paper, DemSettings{}, o).rolling_pp == 2.0 * paper.material.rolling_pp);
+}
