@@ -37,7 +37,9 @@ std::string cli_names(const std::string& message) {
       {"[dem] checkpoint_interval_s", "--checkpoint-interval-s"},
       {"[dem] threads", "--threads"},
       {"output directory", "--output-dir"},
-      {"resume and a settled state", "--resume and --settled"}};
+      {"resume and a settled state", "--resume and --settled"},
+      {"resume: no checkpoint", "--resume: no checkpoint"},
+      {"resume it or choose", "give --resume or choose"}};
   std::string m = dem::with_cli_option_names(message);
   for (const auto& [key, option] : run_keys)
     if (const auto at = m.find(key); at != std::string::npos) m.replace(at, std::string(key).size(), option);

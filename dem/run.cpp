@@ -141,10 +141,10 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
   const fs::path dir(o.output_dir);
   const fs::path ckpt_path = dir / checkpoint_file;
   if (!o.resume && (fs::exists(ckpt_path) || fs::exists(dir / result_file)))
-    throw InputError("--output-dir " + o.output_dir +
-                     " already holds a run: give --resume to continue it or another directory");
+    throw InputError("output directory " + o.output_dir +
+                     " already holds a run: resume it or choose another directory");
   if (o.resume && !fs::exists(ckpt_path))
-    throw InputError("--resume: no checkpoint " + ckpt_path.string() + " to continue from");
+    throw InputError("resume: no checkpoint " + ckpt_path.string() + " to continue from");
 
   const double dt_planned = d.time_step_s > 0.0 ? d.time_step_s : d.rayleigh_fraction * rayleigh_time_step(s);
   DemSystem sys(s, d, dt_planned);

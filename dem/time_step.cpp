@@ -43,7 +43,7 @@ double checked_time_step(const Scenario& s, const DemSettings& d, double drop_he
     msg << "time step " << dt << " s is unsafe: a Hertz contact at the expected impact speed "
         << v << " m/s lasts " << tc << " s, so the step must be <= " << limit << " s ("
         << d.min_steps_per_contact << " steps per contact; Rayleigh step "
-        << rayleigh_time_step(s) << " s). Lower --time-step-s or --rayleigh-fraction";
+        << rayleigh_time_step(s) << " s). Lower [dem] time_step_s or [dem] rayleigh_fraction";
     throw InputError(msg.str());
   }
   return dt;
