@@ -1,6 +1,7 @@
 vibcon_add_test_suite(dem_tests
   contact_test.cpp
   contact_laws_test.cpp
+  checkpoint_test.cpp
   conservation_test.cpp
   incline_test.cpp
   run_test.cpp
