@@ -7,7 +7,8 @@
 //   name = "reference"
 //   base_scenario = "scenarios/paper.toml"   # data folder, or relative to this file
 //   seed = 1
-//   [dem]          # dem settings (settings.hpp names, unit in each) and duration_s, threads, ...
+//   [dem]          # dem settings (dem/settings_table.cpp keys, unit in each; contact laws
+//                  # normal_law = "hooke", rolling_law = "epsd", ...) and duration_s, threads, ...
 //   [defaults]     # overrides for every point
 //   [[group]]
 //   name = "amplitude"; role = "fit"

@@ -147,8 +147,7 @@ std::vector<DemSettingEntry> make_table() {
         e.option = option_of(e.key);
         e.kind = SettingKind::Number;
         e.help = std::string(p.help) + " (default " + format_number(p.fallback) + ")";
-        e.range = p.lower_inclusive ? SettingRange{Type::NonNegative} : SettingRange{Type::Positive};
-        if (p.lower != 0.0) e.range = SettingRange{Type::AtLeast, p.lower};
+        e.range = SettingRange{p.lower_inclusive ? Type::AtLeast : Type::Above, p.lower};
         e.always_written = false;
         e.get = [p](const DemSettings& d) { return d.law_coefficients.get(p); };
         e.set = [p](DemSettings& d, double v) { d.law_coefficients.set(p.key, v); };
@@ -209,6 +208,10 @@ void check_ranges(const DemSettings& d) {
       case Type::AtLeast:
         require_finite(field, v);
         if (!(v >= e.range.lo)) throw_bad_field(field, v, "must be >= " + format_number(e.range.lo));
+        break;
+      case Type::Above:
+        require_finite(field, v);
+        if (!(v > e.range.lo)) throw_bad_field(field, v, "must be > " + format_number(e.range.lo));
         break;
     }
   }

@@ -19,7 +19,7 @@ enum class SettingKind { Number, Integer, Flag, Name };
 
 // The range a number must lie in; messages name the [dem] key.
 struct SettingRange {
-  enum class Type { Unchecked, Finite, Positive, NonNegative, Open, AtLeast } type = Type::Unchecked;
+  enum class Type { Unchecked, Finite, Positive, NonNegative, Open, AtLeast, Above } type = Type::Unchecked;
   double lo = 0.0, hi = 0.0;
 };
 
