@@ -93,7 +93,7 @@ std::vector<DemSettingEntry> make_table() {
   t.push_back(number("time_step_s", "time-step-s", &D::time_step_s, non_negative,
                      "Time step [s]; overrides rayleigh_fraction when > 0"));
   t.push_back(number("min_steps_per_contact", "min-steps-per-contact", &D::min_steps_per_contact, positive,
-                     "Refuse a step unless a Hertz contact at the expected impact speed spans this many"));
+                     "Refuse a step unless a contact (of the normal law) at the expected impact speed spans this many"));
   t.push_back(number("skin_fraction", "skin-fraction", &D::skin_fraction, in_open(0.0, 2.0),
                      "Verlet skin / largest diameter, in (0, 2)"));
   t.push_back(number("max_overlap_fraction", "max-overlap-fraction", &D::max_overlap_fraction, in_open(0.0, 1.0),

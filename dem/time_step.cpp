@@ -8,6 +8,7 @@
 
 #include "core/input_error.hpp"
 #include "core/scenario.hpp"
+#include "dem/contact_law.hpp"
 #include "dem/settings.hpp"
 
 namespace vibcon::dem {
@@ -34,13 +35,21 @@ double checked_time_step(const Scenario& s, const DemSettings& d, double drop_he
   const double r = 0.5 * s.bed.diameter_min_m;
   const double m = s.material.particle_density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   const double v = expected_impact_speed(s, d, drop_height_m);
-  // The stiffer of the two contact kinds is the shorter contact.
-  const double tc = std::min(hertz_contact_time(0.5 * m, 0.5 * r, s.material.effective_youngs_pp(), v),
-                             hertz_contact_time(m, r, s.material.effective_youngs_pw(), v));
+  // The stiffer of the two contact kinds is the shorter contact, under the chosen normal law.
+  const std::size_t law = NormalLaws::index_of(d.normal_law);
+  if (law == NormalLaws::size)
+    throw_bad_field("[dem] normal_law", "\"" + d.normal_law + "\"", "must be " + NormalLaws::name_list());
+  const LawInputs in{d.law_coefficients, d.rolling_model};
+  const double tc = NormalLaws::dispatch(law, [&](auto l) {
+    using L = typename decltype(l)::type;
+    const auto pp = L::make(particle_particle_constants(s.material), in);
+    const auto pw = L::make(particle_wall_constants(s.material), in);
+    return std::min(L::contact_time(pp, 0.5 * r, 0.5 * m, v), L::contact_time(pw, r, m, v));
+  });
   const double limit = tc / d.min_steps_per_contact;
   if (dt > limit) {
     std::ostringstream msg;
-    msg << "time step " << dt << " s is unsafe: a Hertz contact at the expected impact speed "
+    msg << "time step " << dt << " s is unsafe: a " << d.normal_law << " contact at the expected impact speed "
         << v << " m/s lasts " << tc << " s, so the step must be <= " << limit << " s ("
         << d.min_steps_per_contact << " steps per contact; Rayleigh step "
         << rayleigh_time_step(s) << " s). Lower [dem] time_step_s or [dem] rayleigh_fraction";

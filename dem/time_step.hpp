@@ -17,7 +17,8 @@ double hertz_contact_time(double m_eff, double r_eff, double youngs_eff, double 
 // The fastest impact the run expects: the drive's peak velocity A omega plus the free-fall
 // speed from the hopper top (or from one fin height in a periodic cell).
 double expected_impact_speed(const Scenario& s, const DemSettings& d, double drop_height_m);
-// The step the run uses; InputError when it exceeds contact_time / min_steps_per_contact.
+// The step the run uses; InputError when it exceeds the chosen normal law's contact time at the
+// expected impact speed / min_steps_per_contact.
 double checked_time_step(const Scenario& s, const DemSettings& d, double drop_height_m);
 
 }  // namespace vibcon::dem

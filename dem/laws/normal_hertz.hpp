@@ -29,6 +29,10 @@ struct HertzNormal {
   }
   static void check(const LawInputs&) {}
 
+  // Duration of an elastic head-on impact at `speed` (for the time-step check).
+  static double contact_time(const Constants& c, double r_eff, double m_eff, double speed) {
+    return 2.87 * std::pow(m_eff * m_eff / (r_eff * c.youngs_eff * c.youngs_eff * speed), 0.2);
+  }
   static NormalForce force(const Constants& c, double r_eff, double m_eff, double delta, double v_n) {
     const double sqrt_rd = std::sqrt(r_eff * delta);
     const double s_n = 2.0 * c.youngs_eff * sqrt_rd;

@@ -47,6 +47,10 @@ struct HookeNormal {
     const double k = (16.0 / 15.0) * std::sqrt(r_eff) * c.youngs_eff;
     return k * std::pow(m_eff * c.velocity2 / k, 0.2);
   }
+  // Duration of an elastic head-on impact, the same at every speed (damping lengthens it).
+  static double contact_time(const Constants& c, double r_eff, double m_eff, double /*speed*/) {
+    return std::numbers::pi * std::sqrt(m_eff / stiffness(c, r_eff, m_eff));
+  }
   static NormalForce force(const Constants& c, double r_eff, double m_eff, double delta, double v_n) {
     const double k_n = stiffness(c, r_eff, m_eff);
     const double gamma_n = c.damping_ratio * std::sqrt(m_eff * k_n);

@@ -265,6 +265,18 @@ TEST_CASE("Hertz at rest is 4/3 E* sqrt(R*) delta^1.5; Hooke is k_n delta with H
   }
 }
 
+TEST_CASE("the time-step check uses the chosen normal law's contact time", "[laws]") {
+  const Scenario s = paper_scenario();
+  DemSettings d;
+  const double dt = checked_time_step(s, d, 2e-3);
+  d.normal_law = "hooke";
+  d.law_coefficients.set("hooke_characteristic_velocity_m_s", 0.3);
+  CHECK(checked_time_step(s, d, 2e-3) == dt);
+  // A spring fitted to Hertz at 10 km/s is far stiffer: its contacts last an eighth as long.
+  d.law_coefficients.set("hooke_characteristic_velocity_m_s", 1e4);
+  CHECK_THROWS_WITH(checked_time_step(s, d, 2e-3), Contains("hooke contact") && Contains("unsafe"));
+}
+
 TEST_CASE("a head-on impact rebounds with restitution e under every normal law", "[laws]") {
   for (std::string_view law : NormalLaws::names)
     for (double e : {0.3, 0.6, 0.9})
