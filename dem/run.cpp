@@ -31,14 +31,15 @@ namespace vibcon::dem {
 namespace fs = std::filesystem;
 
 void validate(const RunOptions& o) {
-  require_positive("--duration-s", o.duration_s);
-  if (o.output_dir.empty()) throw InputError("--output-dir: must be given");
-  require_positive("--output-interval-s", o.output_interval_s);
-  require_non_negative("--vtk-interval-s", o.vtk_interval_s);
-  require_non_negative("--checkpoint-interval-s", o.checkpoint_interval_s);
-  if (o.threads < 1 || o.threads > 256) throw_bad_field("--threads", o.threads, "must be in [1, 256]");
+  // Named by their [dem] keys (campaign files); `vibcon dem` turns them into its options.
+  require_positive("[dem] duration_s", o.duration_s);
+  if (o.output_dir.empty()) throw InputError("output directory: must be given");
+  require_positive("[dem] output_interval_s", o.output_interval_s);
+  require_non_negative("[dem] vtk_interval_s", o.vtk_interval_s);
+  require_non_negative("[dem] checkpoint_interval_s", o.checkpoint_interval_s);
+  if (o.threads < 1 || o.threads > 256) throw_bad_field("[dem] threads", o.threads, "must be in [1, 256]");
   if (o.resume && !o.settled_path.empty())
-    throw InputError("--resume and --settled exclude each other (a resumed run has its own state)");
+    throw InputError("resume and a settled state exclude each other (a resumed run has its own state)");
 }
 
 
@@ -140,10 +141,10 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
   const fs::path dir(o.output_dir);
   const fs::path ckpt_path = dir / checkpoint_file;
   if (!o.resume && (fs::exists(ckpt_path) || fs::exists(dir / result_file)))
-    throw InputError("--output-dir " + o.output_dir +
-                     " already holds a run: give --resume to continue it or another directory");
+    throw InputError("output directory " + o.output_dir +
+                     " already holds a run: resume it or choose another directory");
   if (o.resume && !fs::exists(ckpt_path))
-    throw InputError("--resume: no checkpoint " + ckpt_path.string() + " to continue from");
+    throw InputError("resume: no checkpoint " + ckpt_path.string() + " to continue from");
 
   const double dt_planned = d.time_step_s > 0.0 ? d.time_step_s : d.rayleigh_fraction * rayleigh_time_step(s);
   DemSystem sys(s, d, dt_planned);
