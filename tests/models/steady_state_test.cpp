@@ -61,8 +61,8 @@ TEST_CASE("a drift that never settles runs to the cap and is not steady", "[mode
   PredictOptions o;
   o.max_periods = 250;
   SteadyStateDetector d(o, 0.02);
-  int p = 0;
-  while (!d.add_period(1e-6 * (++p) * p, never)) {}
+  for (int p = 1;; ++p)
+    if (d.add_period(1e-6 * p * p, never)) break;
   CHECK(d.periods() == 250);
   CHECK_FALSE(d.steady());
   CHECK(d.window().begin == 50);  // the first fifth dropped, in whole blocks
