@@ -160,12 +160,12 @@ void CvodeIntegrator::budget_call() {
   }
 }
 
-CvodeIntegrator::Step CvodeIntegrator::advance(double t_target, double t_stop, double* y) {
+CvodeIntegrator::Step CvodeIntegrator::call(double t_out, double t_stop, double* y, bool one_step) {
   Impl& s = *impl_;
   budget_call();
   check(CVodeSetStopTime(s.mem, t_stop), "CVodeSetStopTime", s.last_error);
   Step step;
-  const int flag = CVode(s.mem, t_target, s.y, &step.t, CV_NORMAL);
+  const int flag = CVode(s.mem, t_out, s.y, &step.t, one_step ? CV_ONE_STEP : CV_NORMAL);
   check_step(flag);
   for (int i = 0; i < s.n; ++i) y[i] = NV_Ith_S(s.y, i);
   if (flag == CV_ROOT_RETURN) {
@@ -176,20 +176,12 @@ CvodeIntegrator::Step CvodeIntegrator::advance(double t_target, double t_stop, d
   return step;
 }
 
+CvodeIntegrator::Step CvodeIntegrator::advance(double t_target, double t_stop, double* y) {
+  return call(t_target, t_stop, y, false);
+}
+
 CvodeIntegrator::Step CvodeIntegrator::advance_one_step(double t_stop, double* y) {
-  Impl& s = *impl_;
-  budget_call();
-  check(CVodeSetStopTime(s.mem, t_stop), "CVodeSetStopTime", s.last_error);
-  Step step;
-  const int flag = CVode(s.mem, t_stop, s.y, &step.t, CV_ONE_STEP);
-  check_step(flag);
-  for (int i = 0; i < s.n; ++i) y[i] = NV_Ith_S(s.y, i);
-  if (flag == CV_ROOT_RETURN) {
-    step.root = true;
-    step.fired.assign(s.n_roots, 0);
-    check(CVodeGetRootInfo(s.mem, step.fired.data()), "CVodeGetRootInfo");
-  }
-  return step;
+  return call(t_stop, t_stop, y, true);
 }
 
 void CvodeIntegrator::interpolate(double t, double* y) const {

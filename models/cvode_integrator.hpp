@@ -56,6 +56,7 @@ class CvodeIntegrator {
  private:
   struct Impl;
   void budget_call();
+  Step call(double t_out, double t_stop, double* y, bool one_step);
   void check_step(int flag);
   std::unique_ptr<Impl> impl_;
 };

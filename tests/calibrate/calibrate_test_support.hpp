@@ -1,5 +1,7 @@
 // Helpers shared by the calibration tests: synthetic data points made by a model.
 #pragma once
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -11,6 +13,21 @@
 #include "models/registry.hpp"
 
 namespace vibcon::test {
+
+// An empty folder of its own under the temporary directory.
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("vibcon-calibrate-test-" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// dir/campaign.toml holding `body`.
+inline std::filesystem::path write_campaign(const std::filesystem::path& dir, const std::string& body) {
+  const std::filesystem::path p = dir / "campaign.toml";
+  std::ofstream(p) << body;
+  return p;
+}
 
 inline calibrate::DataPoint dem_point(const std::string& id, double amplitude_mm, double frequency_hz) {
   calibrate::DataPoint p;

@@ -16,28 +16,19 @@
 #include <vector>
 
 #include "calibrate/campaign.hpp"
+#include "calibrate_test_support.hpp"
 #include "core/input_error.hpp"
 #include "core/text_file.hpp"
 #include "dem/system.hpp"
 
 using namespace vibcon;
 using namespace vibcon::calibrate;
+using vibcon::test::fresh_dir;
+using vibcon::test::write_campaign;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vibcon-calibrate-test-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-fs::path write_campaign(const fs::path& dir, const std::string& body) {
-  const fs::path p = dir / "campaign.toml";
-  std::ofstream(p) << body;
-  return p;
-}
 
 const char* five_points = R"(
 name = "tiny"

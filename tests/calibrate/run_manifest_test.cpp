@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "calibrate/campaign.hpp"
+#include "calibrate_test_support.hpp"
 #include "calibrate/run_key.hpp"
 #include "calibrate/run_manifest.hpp"
 #include "core/input_error.hpp"
@@ -19,16 +20,11 @@
 
 using namespace vibcon;
 using namespace vibcon::calibrate;
+using vibcon::test::fresh_dir;
+using vibcon::test::write_campaign;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("vibcon-manifest-test-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 const char* three_points = R"(
 name = "tiny"
@@ -39,12 +35,6 @@ duration_s = 0.1
 name = "amp"
 points = [{amplitude_mm = 0.2}, {amplitude_mm = 0.3}, {amplitude_mm = 0.4}]
 )";
-
-fs::path write_campaign(const fs::path& dir, const std::string& body) {
-  const fs::path p = dir / "campaign.toml";
-  std::ofstream(p) << body;
-  return p;
-}
 
 // Writes a result and a time series as the real DEM does, both decided by the amplitude.
 DemEngine fake_engine() {
