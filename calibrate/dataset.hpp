@@ -4,7 +4,7 @@
 // point comes from "dem" or "experiment", carries a weight, and a role: "fit" points calibrate,
 // "verify" points are held out for `vibcon verify`.
 //
-// File format (JSON, "format": "vibcon-dataset", "version": 1), see the README, "Calibration and verification".
+// File format (JSON, "format": "vibcon-dataset", "version": 1), see docs/calibration-and-verification.md.
 #pragma once
 #include <optional>
 #include <string>

@@ -5,7 +5,7 @@
 // shift it. It answers only inside the box of its training points, with the model parameters
 // it was trained with, and says how sure it is (the process's standard deviation).
 //
-// File format (JSON, "format": "vibcon-dem-correction", "version": 1): README, "DEM correction".
+// File format (JSON, "format": "vibcon-dem-correction", "version": 1): docs/calibration-and-verification.md, "DEM correction".
 #pragma once
 #include <string>
 #include <vector>

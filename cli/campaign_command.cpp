@@ -102,7 +102,7 @@ void run(const CampaignOptionsCli& o) {
 void register_campaign_command(CLI::App& app) {
   auto o = std::make_shared<CampaignOptionsCli>();
   CLI::App* cmd = app.add_subcommand("campaign", "Run a DEM engine over a design of experiments (cached, resumable) and write the dataset");
-  cmd->add_option("campaign", o->campaign_path, "Campaign file (TOML; see the README, Calibration and verification)")->required();
+  cmd->add_option("campaign", o->campaign_path, "Campaign file (TOML; see the docs/calibration-and-verification.md)")->required();
   cmd->add_option("--cache", o->cache_dir,
                   "Run cache folder: one subfolder per run, named by its key (default $VIBCON_CACHE_DIR, "
                   "else $XDG_CACHE_HOME/vibcon/dem-runs, else ~/.cache/vibcon/dem-runs)");

@@ -18,7 +18,7 @@ std::string ObliqueModel::description() const {
 std::vector<FreeParameter> ObliqueModel::parameters() const {
   // friction_factor 0.5: the lumped body stands for sand sliding over sand-filled valleys
   // rather than a grain on bare resin; with the full 0.6 it cannot cross the fins anywhere in
-  // the paper's 50-60 Hz conveying band (the README's oblique-model section gives the scan).
+  // the paper's 50-60 Hz conveying band (docs/models.md, oblique model, gives the scan).
   return {
       {"friction_factor", "1", "effective friction = factor * material.friction_pw", 0.05, 3.0, 0.5},
       {"restitution", "1", "normal restitution of landing impacts", 0.0, 1.0, 0.0},

@@ -70,7 +70,7 @@ struct DesignProblem {
 
 struct DesignPoint {
   std::map<std::string, double> values;  // every variable, free and fixed
-  double objective = 0.0;                // the conservative value optimised (see README)
+  double objective = 0.0;                // the conservative value optimised (docs/optimize.md)
   Prediction prediction;                 // nominal conditions
   Scenario scenario;
   std::optional<VelocityEstimate> estimate;  // the problem's velocity_estimate there, if it has one

@@ -2,7 +2,7 @@
 # Remakes the shipped calibration and its verification from the committed DEM datasets: the
 # layered model's fit in two stages, its DEM correction (trained on every DEM set but the last
 # held-out one) and every model's verification on the held-out DEM runs. optimum-check is the
-# optimisers' optima and the paper's design in the same cell (README, vibcon optimize); no fit
+# optimisers' optima and the paper's design in the same cell (docs/optimize.md); no fit
 # uses it.
 # With --campaigns it first remakes every dataset and its run manifest from the DEM, through
 # the run cache (`vibcon cache path`): finished runs are read back, a run in progress resumes,
@@ -12,7 +12,7 @@
 # (Gamma tan(beta) below 2.5, where the DEM hardly shows the gentle faces' throw, but at three
 # points). Stage 2 holds those chain and floor values and fits the film, the throw and the fins'
 # grip to all 46 reference runs (with data/campaigns/reference-fins.toml): one search over all
-# the parameters at once ends at a higher cost, even with three times the effort (README,
+# the parameters at once ends at a higher cost, even with three times the effort (docs/calibration-and-verification.md,
 # Calibration and verification).
 # The DEM replicates (data/campaigns/replicates.toml) are not part of it: bench/dem/replicates.sh.
 # Usage: scripts/calibrate.sh [build-dir] [--campaigns]
