@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <memory>
 
 #include "calibrate/run_key.hpp"
 #include "core/input_error.hpp"
@@ -128,7 +127,7 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
     } else if (settings.cached_only) {
       rec.status = RunStatus::NotRun;
       rec.message = fs::exists(dir / dem::checkpoint_file) ? "in progress (checkpoint kept)" : "";
-    } else if (auto lock = std::make_unique<RunLock>(dir); !lock->held()) {
+    } else if (const RunLock lock(dir); !lock.held()) {
       rec.status = RunStatus::NotRun;
       rec.message = "running in another process";
     } else if (fs::exists(dir / dem::result_file)) {
