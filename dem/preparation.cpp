@@ -73,18 +73,30 @@ double generate_hopper(DemSystem& sys, std::uint64_t seed) {
   const double reach = d.hopper_radius_m - 0.5 * d_max;  // site centres stay inside the cylinder
   const long half = static_cast<long>(std::floor(reach / a));
   std::vector<Site> layer;
-  for (long iy = -half; iy <= half; ++iy)
-    for (long ix = -half; ix <= half; ++ix) {
-      const double x = ix * a, y = iy * a;
-      if (x * x + y * y <= reach * reach) layer.push_back({d.hopper_center_x_m + x, y, 0.0});
-    }
+  if (d.slice_width_m > 0.0) {
+    // A slab across the periodic slice: whole rows across the width, so the sites stay a
+    // lattice step apart across the periodic boundary too.
+    const PeriodicBox& box = sys.box();
+    const long rows = std::max(1L, static_cast<long>(std::floor(box.length_y / a)));
+    const double ay = box.length_y / static_cast<double>(rows);
+    for (long iy = 0; iy < rows; ++iy)
+      for (long ix = -half; ix <= half; ++ix)
+        layer.push_back({d.hopper_center_x_m + ix * a, box.lo_y + (static_cast<double>(iy) + 0.5) * ay, 0.0});
+  } else {
+    for (long iy = -half; iy <= half; ++iy)
+      for (long ix = -half; ix <= half; ++ix) {
+        const double x = ix * a, y = iy * a;
+        if (x * x + y * y <= reach * reach) layer.push_back({d.hopper_center_x_m + x, y, 0.0});
+      }
+  }
   const std::size_t count = static_cast<std::size_t>(s.bed.particle_count);
   const double z0 = floor_top(s) + a;
   const long layers_fit = static_cast<long>(std::floor((d.hopper_max_height_m - a) / a)) + 1;
   const std::size_t capacity = layer.size() * static_cast<std::size_t>(std::max(0L, layers_fit));
   if (layer.empty() || count > capacity) {
     std::ostringstream msg;
-    msg << "bed.particle_count = " << count << ": more particles than fit the hopper (radius "
+    msg << "bed.particle_count = " << count << ": more particles than fit the hopper ("
+        << (d.slice_width_m > 0.0 ? "half-length " : "radius ")
         << units::m_to_mm(d.hopper_radius_m) << " mm, height "
         << units::m_to_mm(d.hopper_max_height_m) << " mm holds " << capacity
         << "); raise --hopper-radius-mm or --hopper-height-mm";
@@ -208,8 +220,10 @@ double repose_angle_deg(const DemSystem& sys) {
   const double bin = sys.scenario().bed.diameter_max_m;
   std::vector<double> top;
   double rho_max = 0.0;
+  // A ridge across a periodic slice: its surface slopes along x only.
+  const bool ridge = sys.box().periodic_y && !sys.box().periodic_x;
   for (std::size_t i = 0; i < n; ++i) {
-    const double rho = std::hypot(p.x[i] - cx, p.y[i] - cy);
+    const double rho = ridge ? std::abs(p.x[i] - cx) : std::hypot(p.x[i] - cx, p.y[i] - cy);
     rho_max = std::max(rho_max, rho);
     const auto b = static_cast<std::size_t>(rho / bin);
     if (b >= top.size()) top.resize(b + 1, -1e300);

@@ -52,6 +52,9 @@ void validate(const DemSettings& d, const Scenario& s) {
                         " mm)");
   const double cutoff = d_max * (1.0 + d.skin_fraction);
   if (d.periodic) {
+    if (d.slice_width_m > 0.0)
+      throw_bad_field("[dem] slice_width_mm", units::m_to_mm(d.slice_width_m),
+                      "must be 0 in the periodic cell (the cell is periodic across its width already)");
     if (d.periodic_pitches < 1)
       throw_bad_field("[dem] periodic_pitches", d.periodic_pitches, "must be >= 1");
     require_positive("[dem] periodic_width_mm", units::m_to_mm(d.periodic_width_m));
@@ -67,9 +70,15 @@ void validate(const DemSettings& d, const Scenario& s) {
       throw_bad_field("bed.depth_mm", units::m_to_mm(s.bed.depth_m),
                       "the periodic cell needs a bed depth above the fin tips");
   } else {
-    if (d.hopper_radius_m + 0.5 * d_max > 0.5 * s.trough.width_m)
+    if (d.slice_width_m > 0.0) {
+      if (d.slice_width_m < 3.0 * cutoff || d.slice_width_m > s.trough.width_m)
+        throw_bad_field("[dem] slice_width_mm", units::m_to_mm(d.slice_width_m),
+                        "must lie between 3 neighbour cutoffs (" + format_number(units::m_to_mm(3.0 * cutoff)) +
+                            " mm) and the trough width (" + format_number(units::m_to_mm(s.trough.width_m)) + " mm)");
+    } else if (d.hopper_radius_m + 0.5 * d_max > 0.5 * s.trough.width_m) {
       throw_bad_field("[dem] hopper_radius_mm", units::m_to_mm(d.hopper_radius_m),
                       "the hopper must fit inside the trough width");
+    }
     if (std::abs(d.hopper_center_x_m) + d.hopper_radius_m > 0.5 * s.trough.length_m)
       throw_bad_field("[dem] hopper_center_x_mm", units::m_to_mm(d.hopper_center_x_m),
                       "the hopper must lie over the trough");

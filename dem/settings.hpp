@@ -39,6 +39,12 @@ struct DemSettings {
   int periodic_pitches = 3;
   double periodic_width_m = 1.0e-3;
 
+  // Heap slice: when > 0, the heap scene is periodic across this width (no side walls) and the
+  // hopper is a slab |x - hopper_center_x| <= hopper_radius across it, so the heap settles as
+  // a ridge: the cross-section of a heap that spans the trough's width, as the experiment's
+  // does, at the cost of a slice of its grains. 0: the whole trough with its side walls.
+  double slice_width_m = 0.0;
+
   // v_c statistics skip the first periods (the heap's start-up transient).
   int transient_periods = 2;
   // Soft start: the drive's amplitude rises linearly from 0 over this many periods; 0 starts

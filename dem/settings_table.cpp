@@ -114,6 +114,14 @@ std::vector<DemSettingEntry> make_table() {
                      "Largest hopper height [mm]", 1.0));
   t.push_back(number("hopper_center_x_mm", "hopper-center-x-mm", &D::hopper_center_x_m, finite,
                      "Hopper axis position along the trough [mm]", 1.0));
+  {
+    DemSettingEntry e = number("slice_width_mm", "slice-width-mm", &D::slice_width_m, non_negative,
+                               "Heap slice: periodic across this width [mm] (no side walls), the hopper a slab of "
+                               "half-length hopper_radius_mm across it, so the heap settles as a ridge; 0: the whole trough",
+                               1.0);
+    e.always_written = false;
+    t.push_back(std::move(e));
+  }
   t.push_back(number("settle_ke_ratio", "settle-ke-ratio", &D::settle_ke_ratio, positive,
                      "Settled when mean kinetic energy per particle < this * m g d"));
   t.push_back(number("settle_hold_time_s", "settle-hold-time-s", &D::settle_hold_time_s, non_negative,

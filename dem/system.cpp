@@ -91,7 +91,7 @@ DemSystem::DemSystem(const Scenario& s, const DemSettings& d, double time_step_s
     : scenario_(s),
       settings_(d),
       dt_(time_step_s),
-      walls_(s, d.periodic),
+      walls_(s, d.periodic, d.periodic || d.slice_width_m > 0.0),
       pp_(particle_particle_constants(s.material)),
       pw_(particle_wall_constants(s.material)),
       normal_law_(NormalLaws::index_of(d.normal_law)),
@@ -109,6 +109,10 @@ DemSystem::DemSystem(const Scenario& s, const DemSettings& d, double time_step_s
     box_.length_x = d.periodic_pitches * pitch;
     box_.lo_x = -0.5 * box_.length_x;
     box_.length_y = d.periodic_width_m;
+    box_.lo_y = -0.5 * box_.length_y;
+  } else if (d.slice_width_m > 0.0) {
+    box_.periodic_y = true;
+    box_.length_y = d.slice_width_m;
     box_.lo_y = -0.5 * box_.length_y;
   }
 }
@@ -334,7 +338,7 @@ DemSystem::DriftOutcome DemSystem::kick_and_drift() {
   double t0 = omp_get_wtime();
   const double t = time();
   const double X = trough_x(t), Z = trough_z(t);
-  const bool per = settings_.periodic;
+  const bool per_x = walls_.periodic_x(), per_y = walls_.periodic_y();
   const double hl = walls_.half_length_m(), hw = walls_.half_width_m(), ceiling = ceiling_m_;
   std::atomic<int> moved{0}, leaving{0};
   std::atomic<long> bad{none};
@@ -359,7 +363,7 @@ DemSystem::DriftOutcome DemSystem::kick_and_drift() {
   // inside" catches it too.
   auto inside = [&](long i) {
     const double xl = x[i] - X, zl = z[i] - Z, r2 = 2.0 * radius[i];
-    return (zl >= -r2) & (zl <= ceiling) & (per | ((std::abs(xl) <= hl + r2) & (std::abs(y[i]) <= hw + r2))) &
+    return (zl >= -r2) & (zl <= ceiling) & (per_x | (std::abs(xl) <= hl + r2)) & (per_y | (std::abs(y[i]) <= hw + r2)) &
            std::isfinite(vx[i] + vy[i] + vz[i] + wx[i] + wy[i] + wz[i]);
   };
   auto leaves = [&](long i) { return walls.discharged(x[i] - X); };

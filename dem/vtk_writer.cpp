@@ -76,9 +76,11 @@ void write_trough_vtk(const std::filesystem::path& path, const DemSystem& sys) {
   const double X = sys.trough_x(t), Z = sys.trough_z(t);
   double x0 = -w.half_length_m(), x1 = w.half_length_m();
   double y0 = -w.half_width_m(), y1 = w.half_width_m();
-  if (w.periodic()) {
+  if (w.periodic_x()) {
     x0 = sys.box().lo_x;
     x1 = x0 + sys.box().length_x;
+  }
+  if (w.periodic_y()) {
     y0 = sys.box().lo_y;
     y1 = y0 + sys.box().length_y;
   }

@@ -7,13 +7,14 @@
 
 namespace vibcon::dem {
 
-TroughWalls::TroughWalls(const Scenario& s, bool periodic)
+TroughWalls::TroughWalls(const Scenario& s, bool periodic_x, bool periodic_y)
     : fins_(s.trough.fins),
       half_length_(0.5 * s.trough.length_m),
       half_width_(0.5 * s.trough.width_m),
       cover_height_(s.trough.cover_height_m),
-      periodic_(periodic),
-      discharge_open_(s.trough.discharge_open && !periodic) {
+      periodic_x_(periodic_x),
+      periodic_y_(periodic_y),
+      discharge_open_(s.trough.discharge_open && !periodic_x) {
   if (!fins_.is_smooth()) {
     // The two faces of period 0 as core describes them; every other period is a shift by k p.
     const auto faces = fins_.faces_of_period(0);
@@ -88,9 +89,11 @@ int TroughWalls::floor_contacts(V3 q, double r, WallContact* out, int n, int cap
 
 int TroughWalls::contacts(V3 q, double r, WallContact* out, int capacity) const {
   int n = floor_contacts(q, r, out, 0, capacity);
-  if (!periodic_) {
+  if (!periodic_y_) {
     if (q.y - r < -half_width_) push(out, n, capacity, side_minus_y, {0, 1, 0}, r - (q.y + half_width_));
     if (q.y + r > half_width_) push(out, n, capacity, side_plus_y, {0, -1, 0}, r - (half_width_ - q.y));
+  }
+  if (!periodic_x_) {
     if (q.x - r < -half_length_) push(out, n, capacity, end_minus_x, {1, 0, 0}, r - (q.x + half_length_));
     if (!discharge_open_ && q.x + r > half_length_)
       push(out, n, capacity, end_plus_x, {-1, 0, 0}, r - (half_length_ - q.x));

@@ -23,8 +23,9 @@ struct WallContact {
 
 class TroughWalls {
  public:
-  // periodic: no side or end walls (the cell is periodic in x and y).
-  TroughWalls(const Scenario& s, bool periodic);
+  // periodic_x: no end walls (the cell is periodic along the trough); periodic_y: no side
+  // walls (a periodic cell, or a heap slice periodic across the width).
+  TroughWalls(const Scenario& s, bool periodic_x, bool periodic_y);
 
   // Contacts of a sphere of radius r at local position q (trough frame: position minus the
   // trough's displacement). Writes up to `capacity` contacts, returns how many there are
@@ -38,9 +39,9 @@ class TroughWalls {
     const double floor_top = fins_.is_smooth() ? 0.0 : fin_height_;
     if (q.z - r < floor_top) return false;
     if (cover_height_ > 0.0 && q.z + r > cover_height_) return false;
-    if (periodic_) return true;
-    return q.y - r >= -half_width_ && q.y + r <= half_width_ && q.x - r >= -half_length_ &&
-           q.x + r <= half_length_;
+    const bool clear_y = periodic_y_ || (q.y - r >= -half_width_ && q.y + r <= half_width_);
+    const bool clear_x = periodic_x_ || (q.x - r >= -half_length_ && q.x + r <= half_length_);
+    return clear_x && clear_y;
   }
 
   // True when a particle at local x has left through the open discharge end.
@@ -49,7 +50,8 @@ class TroughWalls {
   double half_length_m() const { return half_length_; }
   double half_width_m() const { return half_width_; }
   double cover_height_m() const { return cover_height_; }
-  bool periodic() const { return periodic_; }
+  bool periodic_x() const { return periodic_x_; }
+  bool periodic_y() const { return periodic_y_; }
   const FinProfile& fins() const { return fins_; }
 
   // Keys of the plane walls; floor features use keys >= floor_key_base.
@@ -71,7 +73,7 @@ class TroughWalls {
   Segment steep_{}, gentle_{};
   double pitch_ = 0.0, fin_height_ = 0.0;
   double half_length_, half_width_, cover_height_;
-  bool periodic_, discharge_open_;
+  bool periodic_x_, periodic_y_, discharge_open_;
 };
 
 }  // namespace vibcon::dem

@@ -26,6 +26,9 @@ constexpr double insertion_fill_fraction = 0.25;
 
 void refuse_unsupported(const DemSettings& d, const RunOptions& o) {
   if (d.periodic) throw InputError("--periodic: the LIGGGHTS engine runs the whole trough with its heap only");
+  if (d.slice_width_m > 0.0)
+    throw InputError("[dem] slice_width_mm = " + format_number(units::m_to_mm(d.slice_width_m)) +
+                     ": the LIGGGHTS engine runs the whole trough with its side walls only (slice_width_mm = 0)");
   if (d.rolling_model != RollingModel::RelativeSpin)
     throw InputError("--rolling-model " + std::string(rolling_model_name(d.rolling_model)) +
                      ": LIGGGHTS' constant-torque model (cdt) acts on the relative spin; use relative_spin");

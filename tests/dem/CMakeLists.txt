@@ -3,6 +3,7 @@ vibcon_add_test_suite(dem_tests
   contact_laws_test.cpp
   checkpoint_test.cpp
   conservation_test.cpp
+  heap_slice_test.cpp
   incline_test.cpp
   run_test.cpp
   walls_test.cpp

@@ -250,3 +250,17 @@ TEST_CASE("the deck names the chosen contact laws as LIGGGHTS does", "[dem][ligg
   CHECK(lg::plan_case(paper, d, o).rolling_pp == paper.material.rolling_pp);
   CHECK(lg::plan_case(paper, DemSettings{}, o).rolling_pp == 2.0 * paper.material.rolling_pp);
 }
+
+TEST_CASE("the LIGGGHTS engine refuses a heap slice, naming slice_width_mm") {
+  RunOptions o;
+  o.output_dir = "unused";
+  o.duration_s = 0.01;
+  DemSettings d;
+  d.slice_width_m = 0.5e-3;
+  try {
+    lg::plan_case(paper_scenario(), d, o);
+    FAIL("a slice was planned");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("slice_width_mm") != std::string::npos);
+  }
+}

@@ -23,7 +23,7 @@ constexpr double r = 0.05e-3;
 
 TEST_CASE("the finned floor's deepest contact is core's exact nearest point") {
   const Scenario s = paper_scenario();
-  const TroughWalls walls(s, true);
+  const TroughWalls walls(s, true, true);
   const FinProfile& fins = s.trough.fins;
   int checked = 0;
   for (int k = 0; k < 2000; ++k) {
@@ -48,7 +48,7 @@ TEST_CASE("the finned floor's deepest contact is core's exact nearest point") {
 
 TEST_CASE("a sphere in a valley touches both faces and one over a tip gets a radial normal") {
   const Scenario s = paper_scenario();
-  const TroughWalls walls(s, true);
+  const TroughWalls walls(s, true, true);
   // The valley of period 0 is at x = 0.2 mm; the faces meet at 90 degrees (tan a tan b = 1),
   // so a sphere of radius r sits at distance r from both: centre r * sqrt(2) above the corner
   // along the bisector.
