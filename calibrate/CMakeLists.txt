@@ -8,6 +8,7 @@ add_library(vibcon_calibrate
   dataset.cpp
   dem_correction.cpp
   dem_engine.cpp
+  facts_check.cpp
   fit.cpp
   gaussian_process.cpp
   objective.cpp

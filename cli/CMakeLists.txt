@@ -7,6 +7,7 @@ add_executable(vibcon
   correct_command.cpp
   dem_command.cpp
   dem_liggghts.cpp
+  facts_command.cpp
   main.cpp
   model_options.cpp
   models_command.cpp

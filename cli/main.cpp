@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   vibcon::cli::register_verify_command(app);
   vibcon::cli::register_correct_command(app);
   vibcon::cli::register_cache_command(app);
+  vibcon::cli::register_facts_command(app);
 
   try {
     app.parse(argc, argv);

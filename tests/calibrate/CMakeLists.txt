@@ -3,6 +3,7 @@ vibcon_add_test_suite(calibrate_tests
   campaign_test.cpp
   dataset_test.cpp
   dem_correction_test.cpp
+  facts_check_test.cpp
   fit_test.cpp
   gaussian_process_test.cpp
   golden_predictions_test.cpp
