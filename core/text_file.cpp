@@ -1,6 +1,8 @@
 // File input and atomic file output.
 #include "core/text_file.hpp"
 
+#include <cerrno>
+#include <csignal>
 #include <sstream>
 #include <stdexcept>
 #include <unistd.h>
@@ -60,6 +62,22 @@ void AtomicFile::commit() {
   out_.close();
   std::filesystem::rename(temp_, target_);
   committed_ = true;
+}
+
+int remove_stale_partial_files(const std::filesystem::path& folder) {
+  std::error_code ec;
+  int removed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    const auto at = name.rfind(".partial-");
+    if (at == std::string::npos || !entry.is_regular_file(ec)) continue;
+    const std::string digits = name.substr(at + 9);
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const auto pid = static_cast<pid_t>(std::stol(digits));
+    // ESRCH: no such process. Anything else (alive, or not ours to signal) keeps the file.
+    if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH && std::filesystem::remove(entry.path(), ec)) ++removed;
+  }
+  return removed;
 }
 
 void require_writable_output(const std::string& option, const std::filesystem::path& path) {

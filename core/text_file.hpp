@@ -30,6 +30,10 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Removes the temporary files (".partial-<pid>") that processes no longer running left in
+// `folder` (a run killed while it wrote); a live process's are kept. Returns how many went.
+int remove_stale_partial_files(const std::filesystem::path& folder);
+
 // Checks, before any work is done, that `path` can be created: its folder exists and is
 // writable. InputError naming the option otherwise.
 void require_writable_output(const std::string& option, const std::filesystem::path& path);

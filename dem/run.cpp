@@ -174,6 +174,7 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
   checked_time_step(s, d, std::max(hopper_top, drop_height(s)));
 
   fs::create_directories(dir);
+  remove_stale_partial_files(dir);  // a run killed mid-write left them; this run writes its own
   if (o.vtk_interval_s > 0.0) fs::create_directories(dir / "vtk");
   omp_set_num_threads(o.threads);
   auto wall_start = std::chrono::steady_clock::now();

@@ -4,5 +4,6 @@ vibcon_add_test_suite(core_tests
   json_difference_test.cpp
   metrics_test.cpp
   scenario_io_test.cpp
+  text_file_test.cpp
   trough_mesh_test.cpp
   LIBS vibcon_core)
