@@ -2,6 +2,7 @@
 add_library(vibcon_calibrate
   calibration_file.cpp
   campaign.cpp
+  campaign_shard.cpp
   run_key.cpp
   run_manifest.cpp
   campaign_design.cpp

@@ -1,12 +1,15 @@
 // `vibcon campaign`: a DEM engine (embedded, or LIGGGHTS with --engine liggghts) over a design
 // of experiments from a campaign file, each run cached (restarts redo nothing finished and
 // resume the run in progress), progress with an ETA over the whole campaign, failed runs
-// recorded; writes the dataset JSON and, when asked, the run manifest behind it.
+// recorded; writes the dataset JSON and, when asked, the run manifest behind it. On a cluster,
+// --shard I/N runs one part of the points into the shared cache and --merge builds the dataset
+// from the cache once every part has finished (calibrate/campaign_shard.hpp).
 #include <cstdio>
 #include <memory>
 #include <optional>
 
 #include "calibrate/campaign.hpp"
+#include "calibrate/campaign_shard.hpp"
 #include "calibrate/run_manifest.hpp"
 #include "cli/commands.hpp"
 #include "cli/option_names.hpp"
@@ -29,6 +32,8 @@ struct CampaignOptionsCli {
   bool cached_only = false;
   bool quiet = false;
   bool list = false;
+  std::string shard;  // "I/N"; empty: every point
+  bool merge = false;
   int threads = 0;  // 0: the campaign file's
   std::string engine = calibrate::embedded_engine_name;
   std::optional<int> ranks;  // liggghts: MPI ranks per run
@@ -42,14 +47,47 @@ void check_engine_options(const CampaignOptionsCli& o) {
   if (o.threads < 0 || o.threads > 256) throw_bad_field("--threads", o.threads, "must be in [0, 256]");
 }
 
+// A shard writes runs only; the merge runs nothing. Options that contradict either are refused.
+void check_shard_options(const CampaignOptionsCli& o) {
+  if (!o.shard.empty()) {
+    if (o.merge) throw InputError("--merge: builds the dataset of all shards; it takes no --shard");
+    if (!o.output.empty() || !o.manifest.empty())
+      throw InputError("--output: a shard writes no dataset or manifest, only its runs into the cache; "
+                       "build the dataset with --merge -o DATASET once every shard has finished");
+    if (o.cached_only) throw InputError("--cached-only: a shard runs its points; use --merge to read the cache");
+  } else if (o.merge) {
+    if (o.cached_only || o.retry_failed || o.list)
+      throw InputError("--merge: runs nothing, so it takes no --cached-only, --retry-failed or --list");
+  }
+  if (o.shard.empty() && !o.list && o.output.empty()) throw InputError("--output: required (the dataset JSON to write)");
+}
+
+// The merge's refusal: every point not finished in the cache, named, so that its shard can be rerun.
+std::string unfinished_message(const std::vector<calibrate::RunRecord>& missing, std::size_t total,
+                               const std::string& cache_dir) {
+  std::string m = "--merge: " + std::to_string(missing.size()) + " of " + std::to_string(total) +
+                  " points are not finished in the cache " + cache_dir +
+                  " (run their shards again); nothing written:";
+  for (const auto& r : missing)
+    m += "\n  " + r.id + "  " + r.cache_key + "  " + (r.message.empty() ? "not run" : r.message);
+  return m;
+}
+
 void run(const CampaignOptionsCli& o) {
   check_engine_options(o);
+  check_shard_options(o);
   calibrate::CampaignDesign design = calibrate::read_campaign(o.campaign_path);
+  const std::size_t all_points = design.points.size();
+  std::optional<calibrate::CampaignShard> shard;
+  if (!o.shard.empty()) {
+    naming_options({{"shard", "--shard"}}, [&] { shard = calibrate::parse_campaign_shard(o.shard, all_points); });
+    design = calibrate::shard_of(design, *shard);
+  }
   if (o.threads > 0) design.run.threads = o.threads;
   // Every point must suit the engine before LIGGGHTS is looked for or anything is written.
   for (const auto& p : design.points)
     calibrate::check_point_for_engine(o.engine, p.id, p.scenario, design.settings, design.run);
-  if (!o.list) require_writable_output("--output", o.output);
+  if (!o.list && !shard) require_writable_output("--output", o.output);
   if (!o.list && !o.manifest.empty()) require_writable_output("--manifest", o.manifest);
   calibrate::DemEngine engine;
   naming_options({{"mpi_ranks", "--np"}}, [&] {
@@ -62,11 +100,15 @@ void run(const CampaignOptionsCli& o) {
                   calibrate::cache_key(design, p, engine).c_str(), p.overrides.dump().c_str());
     return;
   }
-  if (!o.quiet) std::printf("vibcon campaign: %zu points, engine %s %s\n", design.points.size(), engine.name.c_str(), engine.version.c_str());
+  if (!o.quiet && shard)
+    std::printf("vibcon campaign: shard %d/%d, %zu of %zu points, engine %s %s\n", shard->index, shard->count,
+                design.points.size(), all_points, engine.name.c_str(), engine.version.c_str());
+  else if (!o.quiet)
+    std::printf("vibcon campaign: %zu points, engine %s %s\n", design.points.size(), engine.name.c_str(), engine.version.c_str());
   calibrate::CampaignSettings cs;
   cs.cache_dir = run_cache_directory_or_default(o.cache_dir);
   cs.retry_failed = o.retry_failed;
-  cs.cached_only = o.cached_only;
+  cs.cached_only = o.cached_only || o.merge;
   Progress progress(static_cast<double>(design.points.size()), "runs", o.quiet);
   cs.on_run = [&](size_t done, size_t total, const calibrate::RunRecord& r) {
     progress.update(static_cast<double>(done), r.id);
@@ -78,6 +120,18 @@ void run(const CampaignOptionsCli& o) {
   };
   auto out = calibrate::run_campaign(design, cs, engine);
   progress.finish();
+  if (shard) {
+    if (!o.quiet)
+      std::printf("vibcon campaign: shard %d/%d: %zu runs, %zu measured, %zu failed, %zu not run yet; no dataset "
+                  "(--merge builds it once every shard has finished)\n",
+                  shard->index, shard->count, out.runs.size(), out.dataset.points.size(), out.dataset.failed.size(),
+                  out.runs.size() - out.dataset.points.size() - out.dataset.failed.size());
+    return;
+  }
+  if (o.merge) {
+    const auto missing = calibrate::unfinished_runs(out);
+    if (!missing.empty()) throw std::runtime_error(unfinished_message(missing, out.runs.size(), cs.cache_dir));
+  }
   if (!o.manifest.empty()) out.dataset.provenance["manifest"] = o.manifest;
   // A dataset remade from the same runs keeps its file: a new timestamp and commit in the
   // provenance alone would show as a change to data under version control.
@@ -107,12 +161,18 @@ void register_campaign_command(CLI::App& app) {
                   "Run cache folder: one subfolder per run, named by its key (default $VIBCON_CACHE_DIR, "
                   "else $XDG_CACHE_HOME/vibcon/dem-runs, else ~/.cache/vibcon/dem-runs)");
   cmd->add_option("--manifest", o->manifest, "Run manifest JSON to write beside the dataset (docs/data-and-caches.md)");
-  cmd->add_option("-o,--output", o->output, "Dataset JSON to write")->required();
+  cmd->add_option("-o,--output", o->output, "Dataset JSON to write (required, except with --shard or --list)");
   cmd->add_flag("--retry-failed", o->retry_failed, "Run again the points that failed before");
   cmd->add_flag("--cached-only", o->cached_only, "Run nothing: write the dataset of the runs finished so far");
   cmd->add_option("--engine", o->engine, "DEM engine: embedded (this program) or liggghts (LIGGGHTS through mpirun)")->capture_default_str();
   cmd->add_option("--np", o->ranks, "liggghts: MPI ranks per run, in [1, 4096] (default 2)");
   cmd->add_option("--threads", o->threads, "embedded: OpenMP threads per run (default: the campaign file's)");
+  cmd->add_option("--shard", o->shard,
+                  "I/N: run only points I, I+N, I+2N, ... (I in 1..N, 1-based as SLURM_ARRAY_TASK_ID of "
+                  "--array=1-N) into the cache; writes no dataset (see --merge)");
+  cmd->add_flag("--merge", o->merge,
+                "Run nothing: build the dataset from the cache once every shard has finished; exit 1 naming "
+                "the points that have not");
   cmd->add_flag("--list", o->list, "Print the expanded points and their cache keys, run nothing");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress line and no per-run lines");
   cmd->callback([o] { run(*o); });

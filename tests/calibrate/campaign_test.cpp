@@ -1,5 +1,6 @@
 // Campaigns: Latin hypercube strata, the run cache, resume after an interruption, failed runs
-// recorded and skipped, settled beds shared, engines never sharing a cache entry. The DEM is
+// recorded and skipped, settled beds shared, engines never sharing a cache entry, shards and
+// their merge. The DEM is
 // replaced by an injected runner that writes what the real one writes (checkpoint, settled
 // state, result), so the cache logic is tested in milliseconds.
 #include <catch2/catch.hpp>
@@ -16,8 +17,10 @@
 #include <vector>
 
 #include "calibrate/campaign.hpp"
+#include "calibrate/campaign_shard.hpp"
 #include "calibrate_test_support.hpp"
 #include "core/input_error.hpp"
+#include "core/provenance.hpp"
 #include "core/text_file.hpp"
 #include "dem/system.hpp"
 
@@ -261,4 +264,54 @@ TEST_CASE("a point another process is running is skipped, not computed twice", "
   const CampaignOutcome second = run_campaign(d, cs, e);
   CHECK(f.calls[busy.string()] == 1);
   CHECK(second.dataset.points.size() == d.points.size());
+}
+
+TEST_CASE("shard I of N takes every N-th point from I; bad shards are refused naming the field",
+          "[calibrate][campaign]") {
+  const fs::path dir = fresh_dir("shard-select");
+  const CampaignDesign d = read_campaign(write_campaign(dir, five_points).string());
+  auto ids = [](const CampaignDesign& part) {
+    std::vector<std::string> v;
+    for (const auto& p : part.points) v.push_back(p.id);
+    return v;
+  };
+  CHECK(ids(shard_of(d, parse_campaign_shard("1/2", 5))) == std::vector<std::string>{"amp-01", "amp-03", "held-02"});
+  CHECK(ids(shard_of(d, parse_campaign_shard("2/2", 5))) == std::vector<std::string>{"amp-02", "held-01"});
+  CHECK(ids(shard_of(d, parse_campaign_shard("1/1", 5))) == ids(d));
+  CHECK(ids(shard_of(d, parse_campaign_shard("5/5", 5))) == std::vector<std::string>{"held-02"});
+  for (const char* bad : {"0/2", "3/2", "1/6", "1/0", "2", "/2", "1/", "a/2", "1/2/3", "+1/2", " 1/2", "1/2 "})
+    CHECK_THROWS_WITH(parse_campaign_shard(bad, 5),
+                      Catch::StartsWith("shard: \"" + std::string(bad) + "\" must be I/N with N in [1, 5]"));
+}
+
+TEST_CASE("shards on one cache, then a merge that runs nothing, give the one-process campaign's dataset",
+          "[calibrate][campaign]") {
+  const fs::path dir = fresh_dir("shards");
+  const CampaignDesign d = read_campaign(write_campaign(dir, five_points).string());
+  CampaignSettings whole;
+  whole.cache_dir = (dir / "one").string();
+  FakeDem one;
+  const CampaignOutcome reference = run_campaign(d, whole, engine_of(one));
+
+  CampaignSettings shared;
+  shared.cache_dir = (dir / "shared").string();
+  FakeDem f;
+  run_campaign(shard_of(d, {1, 3}), shared, engine_of(f));
+  CHECK(f.total == 2);
+  CampaignSettings merge = shared;
+  merge.cached_only = true;
+  const auto missing = unfinished_runs(run_campaign(d, merge, engine_of(f)));
+  REQUIRE(missing.size() == 3);
+  CHECK(missing[0].id == "amp-02");
+  CHECK(missing[2].id == "held-02");
+  run_campaign(shard_of(d, {2, 3}), shared, engine_of(f));
+  run_campaign(shard_of(d, {3, 3}), shared, engine_of(f));
+  CHECK(f.total == 5);  // each point once
+  const CampaignOutcome merged = run_campaign(d, merge, engine_of(f));
+  CHECK(f.total == 5);  // the merge ran nothing
+  CHECK(unfinished_runs(merged).empty());
+  nlohmann::json a = dataset_to_json(reference.dataset), b = dataset_to_json(merged.dataset);
+  a["provenance"] = without_making_stamp(a["provenance"]);
+  b["provenance"] = without_making_stamp(b["provenance"]);
+  CHECK(a == b);
 }

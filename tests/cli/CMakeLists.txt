@@ -23,3 +23,7 @@ add_test(NAME cli_liggghts_campaign_resumes_and_feeds_calibrate_and_verify
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_campaign.sh $<TARGET_FILE:vibcon>)
 set_tests_properties(cli_liggghts_campaign_resumes_and_feeds_calibrate_and_verify
   PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data" SKIP_RETURN_CODE 77)
+add_test(NAME cli_campaign_shards_merge_to_the_one_process_dataset
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_shards.sh $<TARGET_FILE:vibcon>)
+set_tests_properties(cli_campaign_shards_merge_to_the_one_process_dataset
+  PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")

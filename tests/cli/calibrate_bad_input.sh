@@ -66,6 +66,21 @@ expect_rejected "OpenMP threads for LIGGGHTS" "--threads: OpenMP threads belong 
   campaign "$work/one.toml" --engine liggghts --threads 2 --cache "$work/out/cache" -o "$work/out/d.json"
 expect_rejected "a periodic cell for LIGGGHTS" "point a-01, --engine liggghts: --periodic" \
   campaign "$work/cell.toml" --engine liggghts --cache "$work/out/cache" -o "$work/out/d.json"
+printf 'name = "two"\n[dem]\nduration_s = 0.1\n[[group]]\nname = "a"\npoints = [{amplitude_mm = 0.4}, {amplitude_mm = 0.2}]\n' > "$work/two.toml"
+for shard in 0/2 3/2 1/3 1/0 2 a/2 1/2/3 " 1/2"; do
+  expect_rejected "shard $shard" "--shard: \"$shard\" must be I/N with N in \[1, 2\] (the campaign's points) and I in \[1, N\]" \
+    campaign "$work/two.toml" --shard "$shard" --cache "$work/out/cache"
+done
+expect_rejected "a shard given a dataset to write" "--output: a shard writes no dataset" \
+  campaign "$work/two.toml" --shard 1/2 --cache "$work/out/cache" -o "$work/out/d.json"
+expect_rejected "a shard given a manifest to write" "--output: a shard writes no dataset or manifest" \
+  campaign "$work/two.toml" --shard 1/2 --cache "$work/out/cache" --manifest "$work/out/m.json"
+expect_rejected "a merge of one shard" "--merge: builds the dataset of all shards" \
+  campaign "$work/two.toml" --merge --shard 1/2 --cache "$work/out/cache" -o "$work/out/d.json"
+expect_rejected "a merge asked to retry failures" "--merge: runs nothing" \
+  campaign "$work/two.toml" --merge --retry-failed --cache "$work/out/cache" -o "$work/out/d.json"
+expect_rejected "a campaign with no dataset to write" "--output: required" \
+  campaign "$work/two.toml" --cache "$work/out/cache"
 expect_rejected "calibration of another model" "not \"layered\"" \
   verify -d "$work/good.json" --all -m layered --calibration "layered=$work/wrong-model.json" --json "$work/out/v.json"
 expect_rejected "Gamma bands out of order" "--gamma-bands: edges must be finite, > 0 and increasing" \
