@@ -9,35 +9,12 @@ namespace vibcon::dem {
 
 namespace {
 
-struct SavedContact {
-  std::uint64_t key;  // (smaller id << 32) | larger id
-  V3 xi;              // as seen from the smaller id
-  V3 rolling;         // as seen from the smaller id
-};
+using SavedContact = PairList::SavedContact;
 
 std::uint64_t pair_key(std::int32_t a, std::int32_t b) {
   const auto lo = static_cast<std::uint64_t>(std::min(a, b));
   const auto hi = static_cast<std::uint64_t>(std::max(a, b));
   return (lo << 32) | hi;
-}
-
-std::vector<SavedContact> save_history(const Particles& p, const PairList& list) {
-  std::vector<SavedContact> saved;
-  if (list.offset.size() != p.size() + 1) return saved;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::int32_t c = list.offset[i]; c < list.offset[i + 1]; ++c) {
-      const V3 xi = list.xi[c];
-      const V3 rolling = list.rolling.size() == list.xi.size() ? list.rolling[c] : V3{};
-      if (xi.x == 0.0 && xi.y == 0.0 && xi.z == 0.0 && rolling.x == 0.0 && rolling.y == 0.0 &&
-          rolling.z == 0.0)
-        continue;
-      const std::int32_t a = p.id[i], b = p.id[list.partner[c]];
-      saved.push_back({pair_key(a, b), a < b ? xi : -xi, a < b ? rolling : -rolling});
-    }
-  }
-  std::sort(saved.begin(), saved.end(),
-            [](const SavedContact& l, const SavedContact& r) { return l.key < r.key; });
-  return saved;
 }
 
 // Moves x into [lo, lo + length) and counts the wraps.
@@ -54,9 +31,26 @@ inline void wrap(double& x, double lo, double length, std::int32_t* image) {
 
 }  // namespace
 
+void PairList::save_history(const Particles& p) {
+  saved_.clear();
+  if (offset.size() != p.size() + 1) return;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::int32_t c = offset[i]; c < offset[i + 1]; ++c) {
+      const V3 h = xi[c];
+      const V3 r = rolling.size() == xi.size() ? rolling[c] : V3{};
+      if (h.x == 0.0 && h.y == 0.0 && h.z == 0.0 && r.x == 0.0 && r.y == 0.0 && r.z == 0.0) continue;
+      const std::int32_t a = p.id[i], b = p.id[partner[c]];
+      saved_.push_back({pair_key(a, b), a < b ? h : -h, a < b ? r : -r});
+    }
+  }
+  std::sort(saved_.begin(), saved_.end(),
+            [](const SavedContact& l, const SavedContact& r) { return l.key < r.key; });
+}
+
 void PairList::build(Particles& p, const PeriodicBox& box, double skin_m,
                      const std::vector<char>* keep) {
-  const std::vector<SavedContact> saved = save_history(p, *this);
+  save_history(p);
+  const std::vector<SavedContact>& saved = saved_;
   if (keep) p.compact(*keep);
   const std::size_t n = p.size();
   double r_max = 0.0;
@@ -110,22 +104,29 @@ void PairList::build(Particles& p, const PeriodicBox& box, double skin_m,
     return std::clamp(c, 0L, cells[a] - 1);
   };
   const long total = cells[0] * cells[1] * cells[2];
-  std::vector<std::int32_t> cell_of(n);
-  std::vector<std::int32_t> start(total + 1, 0);
+  std::vector<std::int32_t>& cell_of = cell_of_;
+  std::vector<std::int32_t>& start = cell_start_;
+  cell_of.resize(n);
+  // A bed thrown higher at every period asks for a slightly larger grid at every rebuild:
+  // growing by doubling keeps it from being allocated and faulted in afresh each time.
+  const auto cells_needed = static_cast<std::size_t>(total + 1);
+  if (start.capacity() < cells_needed) start.reserve(std::max(cells_needed, 2 * start.capacity()));
+  start.assign(cells_needed, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const long c = (cell_coord(p.z[i], 2) * cells[1] + cell_coord(p.y[i], 1)) * cells[0] +
                    cell_coord(p.x[i], 0);
     cell_of[i] = static_cast<std::int32_t>(c);
-    ++start[c + 1];
+    ++start[c];
   }
+  // start[c]: the end of cell c in the sorted order, then, counting down, its first place.
   for (long c = 0; c < total; ++c) start[c + 1] += start[c];
-  // Counting sort by cell (stable: equal cells keep their order, so the sort is reproducible).
-  std::vector<std::int32_t> order(n);
-  {
-    std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<std::int32_t>(i);
-  }
-  p.permute(order);
+  // Counting sort by cell, filled from the last particle down: stable (equal cells keep their
+  // order, so the sort is reproducible) without a second array as large as the grid.
+  std::vector<std::int32_t>& order = order_;
+  order.resize(n);
+  for (std::size_t i = n; i-- > 0;) order[--start[cell_of[i]]] = static_cast<std::int32_t>(i);
+  start[total] = static_cast<std::int32_t>(n);
+  p.permute(order, reorder_);
   for (std::size_t i = 0; i < n; ++i) {
     p.ref_x[i] = p.x[i];
     p.ref_y[i] = p.y[i];
@@ -134,7 +135,7 @@ void PairList::build(Particles& p, const PeriodicBox& box, double skin_m,
 
   offset.assign(n + 1, 0);
   partner.clear();
-  std::vector<std::int32_t> row;
+  std::vector<std::int32_t>& row = row_;
   for (std::size_t i = 0; i < n; ++i) {
     row.clear();
     const long c[3] = {cell_coord(p.x[i], 0), cell_coord(p.y[i], 1), cell_coord(p.z[i], 2)};
@@ -191,7 +192,8 @@ void PairList::build(Particles& p, const PeriodicBox& box, double skin_m,
   for (std::size_t k = 0; k < n; ++k) t_offset[k + 1] += t_offset[k];
   t_pair.resize(partner.size());
   t_row.resize(partner.size());
-  std::vector<std::int32_t> fill(t_offset.begin(), t_offset.end() - 1);
+  std::vector<std::int32_t>& fill = fill_;
+  fill.assign(t_offset.begin(), t_offset.end() - 1);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::int32_t c = offset[i]; c < offset[i + 1]; ++c) {
       const std::int32_t slot = fill[partner[c]]++;

@@ -2,6 +2,9 @@
 // particles, sorts the particles by cell (neighbours sit close in memory), lists every pair
 // closer than r_i + r_j + skin once (i < j, each row sorted by j: the canonical contact order)
 // and carries the tangential and rolling history of every live contact over by particle id.
+// The list keeps its working buffers from one build to the next: a thrown bed rebuilds every
+// few steps, and buffers allocated afresh each time (a cell grid over the bed's bounding box,
+// the reordered particle arrays) went to the kernel and back at every rebuild.
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -42,6 +45,21 @@ class PairList {
   // Transposed rows: the pairs in which particle k is the partner, in increasing i.
   std::vector<std::int32_t> t_offset, t_pair, t_row;
   std::uint64_t builds = 0;
+
+  // A live contact's history between builds, keyed by the particles' ids.
+  struct SavedContact {
+    std::uint64_t key;  // (smaller id << 32) | larger id
+    V3 xi;              // as seen from the smaller id
+    V3 rolling;         // as seen from the smaller id
+  };
+
+ private:
+  void save_history(const Particles& p);
+
+  // Scratch of build(): its contents mean nothing between builds, only its capacity is kept.
+  std::vector<SavedContact> saved_;
+  std::vector<std::int32_t> cell_of_, cell_start_, order_, row_, fill_;
+  ReorderScratch reorder_;
 };
 
 }  // namespace vibcon::dem

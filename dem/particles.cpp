@@ -7,12 +7,18 @@ namespace vibcon::dem {
 
 namespace {
 template <class T>
-void apply_order(std::vector<T>& v, const std::vector<std::int32_t>& order, std::size_t stride) {
-  std::vector<T> out(v.size());
+void apply_order(std::vector<T>& v, const std::vector<std::int32_t>& order, std::size_t stride,
+                 std::vector<T>& out) {
+  out.resize(v.size());
   for (std::size_t k = 0; k < order.size(); ++k)
     for (std::size_t s = 0; s < stride; ++s) out[k * stride + s] = v[order[k] * stride + s];
   v.swap(out);
 }
+
+std::vector<double>& buffer_for(ReorderScratch& s, const std::vector<double>&) { return s.f64; }
+std::vector<std::int32_t>& buffer_for(ReorderScratch& s, const std::vector<std::int32_t>&) { return s.i32; }
+std::vector<std::int64_t>& buffer_for(ReorderScratch& s, const std::vector<std::int64_t>&) { return s.i64; }
+std::vector<V3>& buffer_for(ReorderScratch& s, const std::vector<V3>&) { return s.v3; }
 
 template <class T>
 void apply_keep(std::vector<T>& v, const std::vector<char>& keep, std::size_t stride) {
@@ -57,8 +63,8 @@ void Particles::add(double px, double py, double pz, double r, double density, s
   for (int s = 0; s < max_wall_contacts; ++s) wall_key[i * max_wall_contacts + s] = -1;
 }
 
-void Particles::permute(const std::vector<std::int32_t>& order) {
-  for_each_array(*this, [&](auto& v, std::size_t stride) { apply_order(v, order, stride); });
+void Particles::permute(const std::vector<std::int32_t>& order, ReorderScratch& scratch) {
+  for_each_array(*this, [&](auto& v, std::size_t stride) { apply_order(v, order, stride, buffer_for(scratch, v)); });
 }
 
 void Particles::compact(const std::vector<char>& keep) {

@@ -13,6 +13,16 @@ namespace vibcon::dem {
 // an end wall is 4); more is a geometry error.
 inline constexpr int max_wall_contacts = 6;
 
+// The buffers a reordering writes into, one per element type, kept by the caller: each array is
+// written into the buffer and swapped with it, so the buffer then holds the array's old storage
+// for the next array of its type, and reorderings at the same size allocate nothing.
+struct ReorderScratch {
+  std::vector<double> f64;
+  std::vector<std::int32_t> i32;
+  std::vector<std::int64_t> i64;
+  std::vector<V3> v3;
+};
+
 struct Particles {
   std::vector<double> x, y, z;        // position [m], inertial frame aligned with the trough
   std::vector<double> vx, vy, vz;     // velocity [m/s]
@@ -37,7 +47,7 @@ struct Particles {
   // Appends a particle at rest.
   void add(double px, double py, double pz, double r, double density_kg_m3, std::int32_t pid);
   // Reorders every array: new index k holds old particle order[k].
-  void permute(const std::vector<std::int32_t>& order);
+  void permute(const std::vector<std::int32_t>& order, ReorderScratch& scratch);
   // Keeps only the particles with keep[i] != 0, in order.
   void compact(const std::vector<char>& keep);
 

@@ -19,3 +19,6 @@ if(TARGET vibcon_dem_liggghts)
     PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data"
                SKIP_REGULAR_EXPRESSION "SKIPPED: LIGGGHTS not installed")
 endif()
+
+# Counts every allocation of its process, so it is an executable of its own.
+vibcon_add_test_suite(dem_pair_list_allocation_tests pair_list_allocation_test.cpp LIBS vibcon_dem)
