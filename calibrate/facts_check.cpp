@@ -80,10 +80,25 @@ FactsReport judge_facts(const Dataset& facts, const FactObserver& observe) {
     if (o) r.incline_v_c_m_s.emplace_back(theta_deg, o->v_c_m_s);
   }
   if (r.incline_v_c_m_s.size() >= 2) {
+    // R_c falls: conveyed (R_c > 0) at every inclination, and less so at each steeper one. A
+    // bed that flows down faster on a steeper trough has R_c = 0 throughout.
     bool falls = true;
-    for (std::size_t k = 1; k < r.incline_v_c_m_s.size(); ++k)
-      falls = falls && r.incline_v_c_m_s[k].second < r.incline_v_c_m_s[k - 1].second;
+    for (std::size_t k = 0; k < r.incline_v_c_m_s.size(); ++k) {
+      falls = falls && classify_flow(r.incline_v_c_m_s[k].second) == FlowState::Conveyed;
+      if (k > 0) falls = falls && r.incline_v_c_m_s[k].second < r.incline_v_c_m_s[k - 1].second;
+    }
     r.incline_falls = falls;
+  }
+  // Two more conveying points the text gives: Fig. 5's silo filling at 0.6 mm, 50 Hz, and the
+  // highest R_c near 70 Hz at 0.6 mm (Table 1 No. 2).
+  for (double f_hz : {50.0, 70.0}) {
+    const nlohmann::json at = {{"amplitude_mm", 0.6}, {"frequency_hz", f_hz}};
+    const auto o = observe(apply_overrides(facts.base, at, "conveying points"));
+    ++r.conveyed_at_0_6_mm.total;
+    if (!o) continue;
+    ++r.conveyed_at_0_6_mm.judged;
+    r.conveyed_at_0_6_mm_v_c_m_s.emplace_back(f_hz, o->v_c_m_s);
+    if (classify_flow(o->v_c_m_s) == FlowState::Conveyed) ++r.conveyed_at_0_6_mm.right;
   }
   return r;
 }
@@ -118,6 +133,7 @@ nlohmann::json facts_report_to_json(const FactsReport& r) {
                       {"rates_within_tolerance", tally(r.rates)},
                       {"rate_tolerance", rate_tolerance},
                       {"incline_series", incline},
+                      {"conveyed_at_0_6_mm", tally(r.conveyed_at_0_6_mm)},
                       {"facts", facts}};
   j["incline_falls"] = r.incline_falls ? nlohmann::json(*r.incline_falls) : nlohmann::json(nullptr);
   return j;

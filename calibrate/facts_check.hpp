@@ -2,7 +2,8 @@
 // same operating points, or a reduced model's predictions there. The facts themselves are a
 // dataset (data/datasets/paper-facts.json: the experiment's ten flow states and its two R_c
 // values, the paper's three DEM states with their v_c); the inclination trend (R_c falls as
-// theta grows, 0.6 mm and 50 Hz) is judged on the observer's v_c at 1, 5 and 10 deg.
+// theta grows, 0.6 mm and 50 Hz) is judged on the observer's v_c at 1, 5 and 10 deg, and the
+// conveying the text gives at 0.6 mm, 50 and 70 Hz on its v_c there.
 #pragma once
 #include <functional>
 #include <optional>
@@ -45,7 +46,10 @@ struct FactsReport {
   FactsTally experiment_states, paper_dem_states, rates;
   // v_c at 0.6 mm, 50 Hz and theta = 1, 5, 10 deg (where observed) and whether it falls.
   std::vector<std::pair<double, double>> incline_v_c_m_s;
-  std::optional<bool> incline_falls;
+  std::optional<bool> incline_falls;  // conveyed at every theta, and less at each steeper one
+  // Conveyed at 0.6 mm and 50 Hz (the paper's Fig. 5) and 70 Hz (the peak of Table 1 No. 2).
+  FactsTally conveyed_at_0_6_mm;
+  std::vector<std::pair<double, double>> conveyed_at_0_6_mm_v_c_m_s;  // (f_hz, v_c)
 };
 
 // R_c counts as right within this fraction of the paper's value (the ground-truth goal).

@@ -60,6 +60,12 @@ void print_report(const calibrate::FactsReport& r, const std::string& observer) 
   tally("paper's DEM flow states:", r.paper_dem_states);
   std::printf("%-32s %d of %d within %.0f %%", "experiment's R_c:", r.rates.right, r.rates.total, 100.0 * calibrate::rate_tolerance);
   if (r.rates.judged < r.rates.total) std::printf(" (%d not observed)", r.rates.total - r.rates.judged);
+  std::printf("\n%-32s %d of %d conveyed", "0.6 mm, 50 and 70 Hz conveyed:", r.conveyed_at_0_6_mm.right, r.conveyed_at_0_6_mm.total);
+  if (!r.conveyed_at_0_6_mm_v_c_m_s.empty()) {
+    std::printf(" (v_c");
+    for (const auto& [f, v] : r.conveyed_at_0_6_mm_v_c_m_s) std::printf(" %+.3f", units::m_to_mm(v));
+    std::printf(" mm/s)");
+  }
   std::printf("\n%-32s ", "R_c falls as theta grows:");
   if (!r.incline_falls) {
     std::printf("not observed (0.6 mm, 50 Hz at 1 / 5 / 10 deg)\n");

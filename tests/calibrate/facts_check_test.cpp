@@ -1,6 +1,6 @@
 // Judging the paper's facts: an observer that answers each fact as the paper does scores every
 // fact, one wrong sign costs exactly that fact, R_c counts only within 30 %, the inclination
-// trend is read from 1 / 5 / 10 deg, and a DEM dataset is matched by operating point (drive,
+// trend is read from 1 / 5 / 10 deg and needs conveying, and a DEM dataset is matched by operating point (drive,
 // inclination, floor), not by its bed or set-up.
 #include <catch2/catch.hpp>
 
@@ -47,8 +47,9 @@ std::optional<FactObservation> paper_answer(const Scenario& s) {
     const double v = want == FlowState::Stationary ? 0.0 : want == FlowState::DownToBottom ? -1e-3 : 5e-3;
     return FactObservation{v, 0.0, 0};
   }
-  if (same_drive(s, apply_overrides(facts().base, {{"amplitude_mm", 0.6}, {"frequency_hz", 50.0}}, "test")))
-    return FactObservation{15e-3, 0.0, 0};  // the series' own 5 deg point
+  for (double f_hz : {50.0, 70.0})  // Fig. 5's point (the series' own 5 deg) and the peak near 70 Hz
+    if (same_drive(s, apply_overrides(facts().base, {{"amplitude_mm", 0.6}, {"frequency_hz", f_hz}}, "test")))
+      return FactObservation{15e-3, 0.0, 0};
   return std::nullopt;
 }
 
@@ -64,6 +65,7 @@ TEST_CASE("the paper's own answers score every fact", "[calibrate][facts]") {
   CHECK(r.rates.right == 2);
   REQUIRE(r.incline_falls);
   CHECK(*r.incline_falls);
+  CHECK(r.conveyed_at_0_6_mm.right == 2);
 }
 
 TEST_CASE("one wrong answer costs exactly its fact; R_c counts within 30 % only", "[calibrate][facts]") {
@@ -92,6 +94,14 @@ TEST_CASE("an inclination series that does not fall is judged so", "[calibrate][
   REQUIRE(r.incline_v_c_m_s.size() == 3);
   REQUIRE(r.incline_falls);
   CHECK_FALSE(*r.incline_falls);
+  // Flowing down faster on a steeper trough is not the paper's trend: R_c = 0 throughout.
+  const FactsReport down = judge_facts(facts(), [](const Scenario& s) -> std::optional<FactObservation> {
+    return FactObservation{-units::mm_to_m(units::rad_to_deg(s.trough.incline_rad)), 0.0, 0};
+  });
+  REQUIRE(down.incline_falls);
+  CHECK_FALSE(*down.incline_falls);
+  CHECK(down.conveyed_at_0_6_mm.right == 0);
+  CHECK(down.conveyed_at_0_6_mm.total == 2);
   const FactsReport none = judge_facts(facts(), [](const Scenario&) { return std::optional<FactObservation>{}; });
   CHECK_FALSE(none.incline_falls);
   CHECK(none.experiment_states.judged == 0);
