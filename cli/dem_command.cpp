@@ -39,6 +39,7 @@ std::string cli_names(const std::string& message) {
       {"output directory", "--output-dir"},
       {"resume and a settled state", "--resume and --settled"},
       {"resume: no checkpoint", "--resume: no checkpoint"},
+      {"resume: not available", "--resume: not available"},
       {"resume it or choose", "give --resume or choose"}};
   std::string m = dem::with_cli_option_names(message);
   for (const auto& [key, option] : run_keys)

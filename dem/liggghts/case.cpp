@@ -25,24 +25,24 @@ namespace {
 constexpr double insertion_fill_fraction = 0.25;
 
 void refuse_unsupported(const DemSettings& d, const RunOptions& o) {
-  if (d.periodic) throw InputError("--periodic: the LIGGGHTS engine runs the whole trough with its heap only");
+  if (d.periodic) throw InputError("[dem] periodic = true: the LIGGGHTS engine runs the whole trough with its heap only");
   if (d.slice_width_m > 0.0)
     throw InputError("[dem] slice_width_mm = " + format_number(units::m_to_mm(d.slice_width_m)) +
-                     ": the LIGGGHTS engine runs the whole trough with its side walls only (slice_width_mm = 0)");
+                     ": the LIGGGHTS engine runs the whole trough with its side walls only (a slice width of 0)");
   if (d.rolling_model != RollingModel::RelativeSpin)
-    throw InputError("--rolling-model " + std::string(rolling_model_name(d.rolling_model)) +
+    throw InputError("[dem] rolling_model = " + std::string(rolling_model_name(d.rolling_model)) +
                      ": LIGGGHTS' constant-torque model (cdt) acts on the relative spin; use relative_spin");
-  if (o.resume) throw InputError("--resume: not available with --engine liggghts (rerun the case)");
+  if (o.resume) throw InputError("resume: not available with the LIGGGHTS engine (rerun the case)");
   // LIGGGHTS names hertz/hooke, mindlin (tangential history), cdt/epsd2 and no cohesion.
   if (d.tangential_law != "mindlin")
     throw InputError("[dem] tangential_law = \"" + d.tangential_law + "\": the LIGGGHTS deck has tangential history (mindlin) only");
   if (d.cohesion_law != "none")
     throw InputError("[dem] cohesion_law = \"" + d.cohesion_law + "\": the LIGGGHTS deck maps no cohesion law yet");
   if (d.drive_ramp_periods > 0.0)
-    throw InputError("--drive-ramp-periods = " + std::to_string(d.drive_ramp_periods) +
-                     ": the LIGGGHTS deck drives the mesh at full amplitude from t = 0; use 0 with --engine liggghts");
+    throw InputError("[dem] drive_ramp_periods = " + format_number(d.drive_ramp_periods) +
+                     ": the LIGGGHTS deck drives the mesh at full amplitude from t = 0; use 0 with the LIGGGHTS engine");
   if (o.vtk_interval_s > 0.0)
-    throw InputError("--vtk-interval-s: not available with --engine liggghts (the particle dumps are in post/)");
+    throw InputError("[dem] vtk_interval_s: not available with the LIGGGHTS engine (the particle dumps are in post/)");
 }
 
 }  // namespace

@@ -236,7 +236,7 @@ TEST_CASE("a campaign with LIGGGHTS refuses a point it cannot run before writing
   FakeDem f;
   DemEngine e = engine_of(f);
   e.name = liggghts_engine_name;
-  CHECK_THROWS_WITH(run_campaign(d, cs, e), Catch::Contains("point a-01, --engine liggghts: --periodic"));
+  CHECK_THROWS_WITH(run_campaign(d, cs, e), Catch::Contains("point a-01, --engine liggghts: [dem] periodic = true"));
   CHECK(f.total == 0);
   CHECK_FALSE(fs::exists(cs.cache_dir));
 }
