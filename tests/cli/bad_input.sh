@@ -2,9 +2,7 @@
 # Every kind of bad input must end with one error line naming the field, exit code 2, and no
 # file written. Usage: bad_input.sh <vibcon executable>
 set -u
-vibcon=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/test_helpers.sh"
 failures=0
 passed=0
 

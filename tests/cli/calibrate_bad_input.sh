@@ -3,9 +3,7 @@
 # optimize with it): one error line naming the problem, exit code 2,
 # no file written. Usage: calibrate_bad_input.sh <vibcon executable>
 set -u
-vibcon=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/test_helpers.sh"
 failures=0
 passed=0
 
@@ -64,7 +62,7 @@ expect_rejected "MPI ranks for the embedded engine" "--np: MPI ranks belong to -
   campaign "$work/one.toml" --np 2 --cache "$work/out/cache" -o "$work/out/d.json"
 expect_rejected "OpenMP threads for LIGGGHTS" "--threads: OpenMP threads belong to the embedded engine" \
   campaign "$work/one.toml" --engine liggghts --threads 2 --cache "$work/out/cache" -o "$work/out/d.json"
-expect_rejected "a periodic cell for LIGGGHTS" "point a-01, --engine liggghts: --periodic" \
+expect_rejected "a periodic cell for LIGGGHTS" "point a-01, --engine liggghts: \[dem\] periodic = true" \
   campaign "$work/cell.toml" --engine liggghts --cache "$work/out/cache" -o "$work/out/d.json"
 printf 'name = "two"\n[dem]\nduration_s = 0.1\n[[group]]\nname = "a"\npoints = [{amplitude_mm = 0.4}, {amplitude_mm = 0.2}]\n' > "$work/two.toml"
 for shard in 0/2 3/2 1/3 1/0 2 a/2 1/2/3 " 1/2"; do

@@ -8,11 +8,8 @@
 # was killed in. Prints the time each stage took.
 # Usage: campaign_shards.sh <vibcon executable>
 set -eu
-vibcon=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/test_helpers.sh"
 cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
 now() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f s", b - a }'; }
 

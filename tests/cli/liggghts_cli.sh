@@ -5,9 +5,7 @@
 # is recorded as failed, with that output, and not retried); a case that never ran cannot be
 # collected; a case-only call writes the case folder. Usage: liggghts_cli.sh <vibcon executable>
 set -u
-vibcon=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/test_helpers.sh"
 failures=0
 check() {  # name, expected rc, actual rc, pattern, text, [must-not-exist path]
   local name=$1 want=$2 rc=$3 pattern=$4 text=$5 absent=${6:-}

@@ -4,11 +4,8 @@
 # dataset remade from the same runs is left as it was; --version names the commit.
 # Usage: outputs.sh <vibcon executable>
 set -eu
-vibcon=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/test_helpers.sh"
 cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
 
 "$vibcon" --version | grep -Eq '^vibcon [0-9]+\.[0-9]+\.[0-9]+ \(commit [0-9a-f]{7,}|unknown' \
   || fail "--version"

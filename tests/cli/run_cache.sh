@@ -6,11 +6,8 @@
 # campaigns on one cache at once compute each point once.
 # Usage: run_cache.sh <vibcon executable>
 set -eu
-vibcon=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/test_helpers.sh"
 cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
 export VIBCON_CACHE_DIR=$work/cache
 
 printf 'name = "tiny-cell"\nseed = 1\n[dem]\nduration_s = 0.02\nperiodic = true\nperiodic_pitches = 1\n' > c.toml
