@@ -85,7 +85,9 @@ k1=$(key a-01) k3=$(key a-03)
 t=$(now)
 "$vibcon" campaign c.toml --cache killed --shard 1/2 > k1.log &
 victim=$!
-for _ in $(seq 1 600); do
+# Wait on the checkpoint itself, not a fixed count: a sanitizer build runs several times slower.
+deadline=$(( $(date +%s) + 600 ))
+while [ "$(date +%s)" -lt "$deadline" ]; do
   [ -e "killed/$k3/checkpoint.bin" ] && break
   kill -0 "$victim" 2>/dev/null || break
   sleep 0.02

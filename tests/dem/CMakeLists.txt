@@ -22,4 +22,7 @@ if(TARGET vibcon_dem_liggghts)
 endif()
 
 # Counts every allocation of its process, so it is an executable of its own.
-vibcon_add_test_suite(dem_pair_list_allocation_tests pair_list_allocation_test.cpp LIBS vibcon_dem)
+# Counting allocations needs the default allocator; AddressSanitizer brings its own.
+if(NOT VIBCON_SANITIZE)
+  vibcon_add_test_suite(dem_pair_list_allocation_tests pair_list_allocation_test.cpp LIBS vibcon_dem)
+endif()
