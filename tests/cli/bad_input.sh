@@ -178,6 +178,29 @@ expect_optimize_rejected "within the calibration on the Moon" "gravity_m_s2 = 1.
 expect_optimize_rejected "within the calibration, band outside it" "frequency_hz's bounds" \
   -m layered --within-calibration --free frequency_hz=75:80
 
+# facts writes only its --json file: nothing may appear in the run folder.
+expect_facts_rejected() {
+  local name=$1 field=$2
+  shift 2
+  local out="$work/out"
+  rm -rf "$out" && mkdir "$out"
+  local err
+  err=$(cd "$out" && "$vibcon" facts "$@" 2>&1 >/dev/null </dev/null)
+  local rc=$?
+  local files
+  files=$(ls -A "$out")
+  if [ "$rc" -ne 2 ] || [ -n "$files" ] || ! grep -q -- "$field" <<<"$err"; then
+    echo "FAIL: $name: rc=$rc files=[$files] message=[$err]"
+    failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+expect_facts_rejected "facts: a model and a DEM dataset" "excludes" -m layered --dem "$work/none.json" --json f.json
+expect_facts_rejected "facts: missing DEM dataset" "none.json" --dem "$work/none.json" --json f.json
+expect_facts_rejected "facts: a scenario given as the facts" "misspelled.toml" --facts "$work/misspelled.toml" --json f.json
+expect_facts_rejected "facts: --json into a missing folder" "--json" --json "$work/no/such/f.json"
+
 if [ "$(id -u)" -ne 0 ]; then
   expect_predict_rejected "unreadable file" "cannot" --scenario "$work/unreadable.toml"
 fi
