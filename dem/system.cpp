@@ -85,13 +85,30 @@ void flag_min(std::atomic<long>& slot, long value) {
   }
 }
 
+// The periodic directions and their extent: the periodic cell's x and y, or a heap slice's y.
+PeriodicBox periodic_box(const Scenario& s, const DemSettings& d) {
+  PeriodicBox box;
+  if (d.periodic) {
+    const double pitch = s.trough.fins.is_smooth() ? 1e-3 : s.trough.fins.pitch_m();
+    box.periodic_x = box.periodic_y = true;
+    box.length_x = d.periodic_pitches * pitch;
+    box.lo_x = -0.5 * box.length_x;
+    box.length_y = d.periodic_width_m;
+    box.lo_y = -0.5 * box.length_y;
+  } else if (d.slice_width_m > 0.0) {
+    box.periodic_y = true;
+    box.length_y = d.slice_width_m;
+    box.lo_y = -0.5 * box.length_y;
+  }
+  return box;
+}
+
 }  // namespace
 
 DemSystem::DemSystem(const Scenario& s, const DemSettings& d, double time_step_s)
     : scenario_(s),
       settings_(d),
       dt_(time_step_s),
-      walls_(s, d.periodic, d.periodic || d.slice_width_m > 0.0),
       pp_(particle_particle_constants(s.material)),
       pw_(particle_wall_constants(s.material)),
       normal_law_(NormalLaws::index_of(d.normal_law)),
@@ -99,22 +116,12 @@ DemSystem::DemSystem(const Scenario& s, const DemSettings& d, double time_step_s
       rolling_law_(RollingLaws::index_of(d.rolling_law)),
       cohesion_law_(CohesionLaws::index_of(d.cohesion_law)),
       gravity_{s.gravity_along(), 0.0, s.gravity_normal()},
+      box_(periodic_box(s, d)),
+      walls_(s, box_.periodic_x, box_.periodic_y),
       skin_m_(d.skin_fraction * s.bed.diameter_max_m) {
   if (normal_law_ == NormalLaws::size || tangential_law_ == TangentialLaws::size ||
       rolling_law_ == RollingLaws::size || cohesion_law_ == CohesionLaws::size)
     throw std::invalid_argument("DemSystem: unknown contact law (validate the settings first)");
-  if (d.periodic) {
-    const double pitch = s.trough.fins.is_smooth() ? 1e-3 : s.trough.fins.pitch_m();
-    box_.periodic_x = box_.periodic_y = true;
-    box_.length_x = d.periodic_pitches * pitch;
-    box_.lo_x = -0.5 * box_.length_x;
-    box_.length_y = d.periodic_width_m;
-    box_.lo_y = -0.5 * box_.length_y;
-  } else if (d.slice_width_m > 0.0) {
-    box_.periodic_y = true;
-    box_.length_y = d.slice_width_m;
-    box_.lo_y = -0.5 * box_.length_y;
-  }
 }
 
 void DemSystem::initialise() {

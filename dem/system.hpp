@@ -135,11 +135,11 @@ class DemSystem {
   Scenario scenario_;
   DemSettings settings_;
   double dt_;
-  TroughWalls walls_;
   ContactConstants pp_, pw_;
   std::size_t normal_law_ = 0, tangential_law_ = 0, rolling_law_ = 0, cohesion_law_ = 0;
   V3 gravity_;
-  PeriodicBox box_;
+  PeriodicBox box_;  // before walls_: the walls follow its periodic directions
+  TroughWalls walls_;
   double skin_m_;
   double ceiling_m_ = 1.0;
   int threads_ = 1;

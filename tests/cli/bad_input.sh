@@ -30,15 +30,16 @@ printf '[material]\nparticle_shear_modulus_pa = 1e309\n' > "$work/big_float.toml
 printf '[trough]\nwidth_mm = 0.05\n' > "$work/narrow.toml"
 printf '[drive]\n"amp\\u0000litude" = 1\n' > "$work/nul_key.toml"
 
-expect_rejected() {
+# Runs vibcon with the arguments in a fresh $work/out and counts the case: it must exit 2,
+# name the field and leave the folder empty.
+expect_refused() {
   local name=$1 field=$2
   shift 2
   local out="$work/out"
   rm -rf "$out" && mkdir "$out"
   local err
-  err=$(cd "$out" && "$vibcon" "$@" -o "$out/sweep.csv" 2>&1 >/dev/null </dev/null)
+  err=$(cd "$out" && "$vibcon" "$@" 2>&1 >/dev/null </dev/null)
   local rc=$?
-  # `predict` has no -o: run it separately with a trajectory file instead.
   local files
   files=$(ls -A "$out")
   if [ "$rc" -ne 2 ] || [ -n "$files" ] || ! grep -q -- "$field" <<<"$err"; then
@@ -49,22 +50,16 @@ expect_rejected() {
   fi
 }
 
+expect_rejected() {
+  local name=$1 field=$2
+  shift 2
+  expect_refused "$name" "$field" "$@" -o "$work/out/sweep.csv"
+}
+
 expect_predict_rejected() {
   local name=$1 field=$2
   shift 2
-  local out="$work/out"
-  rm -rf "$out" && mkdir "$out"
-  local err
-  err=$(cd "$out" && "$vibcon" predict "$@" --trajectory "$out/t.csv" 2>&1 >/dev/null </dev/null)
-  local rc=$?
-  local files
-  files=$(ls -A "$out")
-  if [ "$rc" -ne 2 ] || [ -n "$files" ] || ! grep -q -- "$field" <<<"$err"; then
-    echo "FAIL: predict $name: rc=$rc files=[$files] message=[$err]"
-    failures=$((failures + 1))
-  else
-    passed=$((passed + 1))
-  fi
+  expect_refused "predict $name" "$field" predict "$@" --trajectory "$work/out/t.csv"
 }
 
 sweep=(sweep --amplitudes-mm 0.2,0.4 -q)
@@ -138,19 +133,7 @@ expect_rejected "unknown preset" table1-no9 sweep --preset table1-no9 -q
 expect_optimize_rejected() {
   local name=$1 field=$2
   shift 2
-  local out="$work/out"
-  rm -rf "$out" && mkdir "$out"
-  local err
-  err=$(cd "$out" && "$vibcon" optimize "$@" --history "$out/h.csv" 2>&1 >/dev/null </dev/null)
-  local rc=$?
-  local files
-  files=$(ls -A "$out")
-  if [ "$rc" -ne 2 ] || [ -n "$files" ] || ! grep -q -- "$field" <<<"$err"; then
-    echo "FAIL: optimize $name: rc=$rc files=[$files] message=[$err]"
-    failures=$((failures + 1))
-  else
-    passed=$((passed + 1))
-  fi
+  expect_refused "optimize $name" "$field" optimize "$@" --history "$work/out/h.csv"
 }
 cat > "$work/fixed_outside.toml" <<'TOML'
 [variables.tan_alpha]
@@ -178,28 +161,10 @@ expect_optimize_rejected "within the calibration on the Moon" "gravity_m_s2 = 1.
 expect_optimize_rejected "within the calibration, band outside it" "frequency_hz's bounds" \
   -m layered --within-calibration --free frequency_hz=75:80
 
-# facts writes only its --json file: nothing may appear in the run folder.
-expect_facts_rejected() {
-  local name=$1 field=$2
-  shift 2
-  local out="$work/out"
-  rm -rf "$out" && mkdir "$out"
-  local err
-  err=$(cd "$out" && "$vibcon" facts "$@" 2>&1 >/dev/null </dev/null)
-  local rc=$?
-  local files
-  files=$(ls -A "$out")
-  if [ "$rc" -ne 2 ] || [ -n "$files" ] || ! grep -q -- "$field" <<<"$err"; then
-    echo "FAIL: $name: rc=$rc files=[$files] message=[$err]"
-    failures=$((failures + 1))
-  else
-    passed=$((passed + 1))
-  fi
-}
-expect_facts_rejected "facts: a model and a DEM dataset" "excludes" -m layered --dem "$work/none.json" --json f.json
-expect_facts_rejected "facts: missing DEM dataset" "none.json" --dem "$work/none.json" --json f.json
-expect_facts_rejected "facts: a scenario given as the facts" "misspelled.toml" --facts "$work/misspelled.toml" --json f.json
-expect_facts_rejected "facts: --json into a missing folder" "--json" --json "$work/no/such/f.json"
+expect_refused "facts: a model and a DEM dataset" "excludes" facts -m layered --dem "$work/none.json" --json f.json
+expect_refused "facts: missing DEM dataset" "none.json" facts --dem "$work/none.json" --json f.json
+expect_refused "facts: a scenario given as the facts" "misspelled.toml" facts --facts "$work/misspelled.toml" --json f.json
+expect_refused "facts: --json into a missing folder" "--json" facts --json "$work/no/such/f.json"
 
 if [ "$(id -u)" -ne 0 ]; then
   expect_predict_rejected "unreadable file" "cannot" --scenario "$work/unreadable.toml"
