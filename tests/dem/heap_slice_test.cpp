@@ -1,7 +1,7 @@
 // The heap slice: a heap scene periodic across its width. Spheres meet across the periodic
 // boundary as if it were not there (a head-on elastic collision swaps their velocities), the
-// side walls are gone while the end walls stay, a poured slice settles as a ridge spread over
-// the whole width, and set-ups that cannot work are refused with the field named.
+// side walls are gone while the end walls stay, a poured slice settles with every grain and
+// stands at a frictional angle of repose (fitted along x, the ridge's slope), and set-ups that cannot work are refused with the field named.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -68,7 +68,7 @@ TEST_CASE("a slice has no side walls, and its end walls stay") {
   CHECK_FALSE(slice.clear_of_walls(at_end, r));
 }
 
-TEST_CASE("a poured slice settles as a ridge across its whole width") {
+TEST_CASE("a poured slice settles, keeps every grain and stands at a frictional angle of repose") {
   Scenario s = paper_scenario();
   s.material.particle_shear_modulus_pa = 5e6;  // softer sand: a 3x longer step
   s.bed.particle_count = 300;
