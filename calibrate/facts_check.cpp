@@ -6,6 +6,8 @@
 
 #include "calibrate/point_overrides.hpp"
 #include "core/metrics.hpp"
+#include "core/input_error.hpp"
+#include "core/observed_state.hpp"
 #include "core/units.hpp"
 
 namespace vibcon::calibrate {
@@ -32,6 +34,33 @@ bool allowed(const std::vector<FlowState>& states, FlowState s) {
 
 }  // namespace
 
+FlowState StateRule::state(double v_c, const Scenario& fact) const {
+  if (observation_s <= 0.0) return classify_flow(v_c);
+  return observed_flow_state(v_c, paper_observation(fact, observation_s));
+}
+
+std::string StateRule::describe(const Scenario& fact) const {
+  if (observation_s <= 0.0)
+    return "velocity rule: State 3 when v_c >= +" + format_number(units::m_to_mm(stationary_velocity_m_s), 3) +
+           " mm/s, State 2 when v_c <= -" + format_number(units::m_to_mm(stationary_velocity_m_s), 3) + " mm/s";
+  const ObservationWindow w = paper_observation(fact, observation_s);
+  return "observed as the paper does, over a " + format_number(observation_s, 4) + " s run: the heap (" +
+         format_number(units::m_to_mm(heap_length_m(fact)), 3) + " mm long) must move " +
+         format_number(units::m_to_mm(w.distance_to_hole_m), 3) + " mm to reach the hole or the bottom end, so |v_c| >= " +
+         format_number(units::m_to_mm(observable_velocity_m_s(w)), 3) + " mm/s";
+}
+
+nlohmann::json state_rule_to_json(const StateRule& rule, const Scenario& fact) {
+  if (rule.observation_s <= 0.0) return {{"rule", "velocity"}, {"threshold_mm_s", units::m_to_mm(stationary_velocity_m_s)}};
+  const ObservationWindow w = paper_observation(fact, rule.observation_s);
+  return {{"rule", "observed"},
+          {"observation_s", rule.observation_s},
+          {"heap_length_mm", units::m_to_mm(heap_length_m(fact))},
+          {"distance_to_hole_mm", units::m_to_mm(w.distance_to_hole_m)},
+          {"distance_to_bottom_mm", units::m_to_mm(w.distance_to_bottom_m)},
+          {"threshold_mm_s", units::m_to_mm(observable_velocity_m_s(w))}};
+}
+
 FactObserver dataset_observer(const Dataset& dem) {
   return [&dem](const Scenario& s) -> std::optional<FactObservation> {
     for (const DataPoint& p : dem.points) {
@@ -42,7 +71,7 @@ FactObserver dataset_observer(const Dataset& dem) {
   };
 }
 
-FactsReport judge_facts(const Dataset& facts, const FactObserver& observe) {
+FactsReport judge_facts(const Dataset& facts, const FactObserver& observe, const StateRule& rule) {
   FactsReport r;
   for (const DataPoint& f : facts.points) {
     FactVerdict v;
@@ -57,8 +86,12 @@ FactsReport judge_facts(const Dataset& facts, const FactObserver& observe) {
     if (!v.expected.empty()) ++states.total;
     if (v.expected_rate_per_s) ++r.rates.total;
     if (v.observed) {
-      v.observed_state = classify_flow(v.observed->v_c_m_s);
-      v.observed_rate_per_s = conveying_rate_per_s(v.observed->v_c_m_s, f.scenario);
+      // The paper's own DEM states are its v_c signs over a 4 s run, not a watched heap.
+      const StateRule& judged_by = f.source == Source::Dem ? StateRule{} : rule;
+      v.observed_state = judged_by.state(v.observed->v_c_m_s, f.scenario);
+      // Nothing reaches the silo unless the heap is seen to reach the hole.
+      v.observed_rate_per_s =
+          v.observed_state == FlowState::Conveyed ? conveying_rate_per_s(v.observed->v_c_m_s, f.scenario) : 0.0;
       if (!v.expected.empty()) {
         ++states.judged;
         v.state_right = allowed(v.expected, v.observed_state);
@@ -84,7 +117,7 @@ FactsReport judge_facts(const Dataset& facts, const FactObserver& observe) {
     // bed that flows down faster on a steeper trough has R_c = 0 throughout.
     bool falls = true;
     for (std::size_t k = 0; k < r.incline_v_c_m_s.size(); ++k) {
-      falls = falls && classify_flow(r.incline_v_c_m_s[k].second) == FlowState::Conveyed;
+      falls = falls && rule.state(r.incline_v_c_m_s[k].second, facts.base) == FlowState::Conveyed;
       if (k > 0) falls = falls && r.incline_v_c_m_s[k].second < r.incline_v_c_m_s[k - 1].second;
     }
     r.incline_falls = falls;
@@ -98,7 +131,7 @@ FactsReport judge_facts(const Dataset& facts, const FactObserver& observe) {
     if (!o) continue;
     ++r.conveyed_at_0_6_mm.judged;
     r.conveyed_at_0_6_mm_v_c_m_s.emplace_back(f_hz, o->v_c_m_s);
-    if (classify_flow(o->v_c_m_s) == FlowState::Conveyed) ++r.conveyed_at_0_6_mm.right;
+    if (rule.state(o->v_c_m_s, facts.base) == FlowState::Conveyed) ++r.conveyed_at_0_6_mm.right;
   }
   return r;
 }

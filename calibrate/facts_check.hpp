@@ -55,12 +55,23 @@ struct FactsReport {
 // R_c counts as right within this fraction of the paper's value (the ground-truth goal).
 inline constexpr double rate_tolerance = 0.3;
 
-FactsReport judge_facts(const Dataset& facts, const FactObserver& observe);
+// How an observed v_c becomes a flow state at a fact's scenario: vibcon's velocity rule
+// (classify_flow), or the paper's own judgement of a run of given length (observed_state.hpp).
+// The paper's DEM facts are always judged by the velocity rule: the paper read them so.
+struct StateRule {
+  // 0: the velocity rule; > 0: the heap must reach the hole (or the bottom end) within this.
+  double observation_s = 0.0;
+  FlowState state(double v_c_m_s, const Scenario& fact) const;
+  std::string describe(const Scenario& fact) const;
+};
+
+FactsReport judge_facts(const Dataset& facts, const FactObserver& observe, const StateRule& rule = {});
 
 // An observer that reads a DEM dataset: the point whose scenario has the same drive,
 // inclination, fins and gravity (the first such point; none when there is none).
 FactObserver dataset_observer(const Dataset& dem);
 
 nlohmann::json facts_report_to_json(const FactsReport& r);
+nlohmann::json state_rule_to_json(const StateRule& rule, const Scenario& fact);
 
 }  // namespace vibcon::calibrate

@@ -25,6 +25,7 @@ struct FactsOptionsCli {
   std::string dem_path;    // a DEM dataset instead of a model
   ModelOptions model;
   std::string json_path;
+  std::optional<double> observe_s;  // none: vibcon's velocity rule
 };
 
 std::string expected_text(const calibrate::FactVerdict& v) {
@@ -36,8 +37,8 @@ std::string expected_text(const calibrate::FactVerdict& v) {
   return t;
 }
 
-void print_report(const calibrate::FactsReport& r, const std::string& observer) {
-  std::printf("vibcon facts: the paper's facts against %s\n\n", observer.c_str());
+void print_report(const calibrate::FactsReport& r, const std::string& observer, const std::string& rule) {
+  std::printf("vibcon facts: the paper's facts against %s\nstates: %s\n\n", observer.c_str(), rule.c_str());
   std::printf("| fact | paper | v_c mm/s (sd, periods) | state | R_c /s | right |\n|---|---|---|---|---|---|\n");
   for (const auto& v : r.verdicts) {
     if (!v.observed) {
@@ -82,12 +83,15 @@ void run(const FactsOptionsCli& o) {
   if (!o.json_path.empty()) require_writable_output("--json", o.json_path);
   const std::string facts_file = o.facts_path.empty() ? data_file("datasets/paper-facts.json").string() : o.facts_path;
   const calibrate::Dataset facts = calibrate::read_dataset(facts_file);
+  if (o.observe_s) require_positive("--observe-s", *o.observe_s);
+  const calibrate::StateRule rule{o.observe_s.value_or(0.0)};
+  const std::string rule_text = rule.describe(facts.base);  // refuses a heap that cannot be watched
   calibrate::FactsReport report;
   std::string observer;
   nlohmann::json source;
   if (!o.dem_path.empty()) {
     const calibrate::Dataset dem = calibrate::read_dataset(o.dem_path);
-    report = calibrate::judge_facts(facts, calibrate::dataset_observer(dem));
+    report = calibrate::judge_facts(facts, calibrate::dataset_observer(dem), rule);
     observer = "DEM dataset " + dem.name + " (" + o.dem_path + ")";
     source = {{"dem_dataset", o.dem_path}, {"dem_dataset_hash", dem.hash}};
   } else {
@@ -97,15 +101,16 @@ void run(const FactsOptionsCli& o) {
     report = calibrate::judge_facts(facts, [&](const Scenario& s) -> std::optional<calibrate::FactObservation> {
       const Prediction p = model.predict(s, choice.parameters, po);
       return calibrate::FactObservation{p.conveying_velocity_m_s, p.period_spread_m_s, 0};
-    });
+    }, rule);
     observer = "model " + model.name() + " (" + choice.calibration + ")";
     source = {{"model", model.name()}, {"calibration", choice.calibration}, {"parameters", choice.parameters}};
   }
-  print_report(report, observer);
+  print_report(report, observer, rule_text);
   if (!o.json_path.empty()) {
     nlohmann::json j = calibrate::facts_report_to_json(report);
     j["observer"] = source;
     j["facts"] = {{"file", facts_file}, {"hash", facts.hash}, {"judged", j["facts"]}};
+    j["state_rule"] = calibrate::state_rule_to_json(rule, facts.base);
     j["provenance"] = provenance(facts.base, 0);
     write_file_atomically(o.json_path, j.dump(2) + "\n");
   }
@@ -121,6 +126,9 @@ void register_facts_command(CLI::App& app) {
   for (const char* model_option : {"--model", "--calibration", "--param"}) dem->excludes(cmd->get_option(model_option));
   cmd->add_option("--facts", o->facts_path, "Facts dataset (default: the shipped data/datasets/paper-facts.json)");
   cmd->add_option("--json", o->json_path, "Also write the verdicts as JSON");
+  cmd->add_option("--observe-s", o->observe_s,
+                  "Judge states as the paper's experiment did, over a run this long [s]: State 3 when the heap reaches the "
+                  "discharge hole, State 2 the bottom end (default: vibcon's |v_c| > 0.05 mm/s rule)");
   cmd->callback([o] { run(*o); });
 }
 

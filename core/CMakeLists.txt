@@ -10,6 +10,7 @@ add_library(vibcon_core
   json_difference.cpp
   material.cpp
   metrics.cpp
+  observed_state.cpp
   plausibility.cpp
   progress.cpp
   provenance.cpp

@@ -9,6 +9,7 @@
 #include "calibrate/facts_check.hpp"
 #include "calibrate/point_overrides.hpp"
 #include "core/data_paths.hpp"
+#include "core/observed_state.hpp"
 #include "core/units.hpp"
 
 using namespace vibcon;
@@ -130,4 +131,34 @@ TEST_CASE("a DEM dataset is matched by operating point, whatever its bed", "[cal
   const FactsReport r = judge_facts(facts(), observe);
   CHECK(r.experiment_states.judged == 1);
   CHECK(r.experiment_states.right == 0);  // +2 mm/s where the heap stays
+}
+
+TEST_CASE("judged as the paper watched its runs, a creep too slow to reach the hole is not State 3", "[calibrate][facts]") {
+  const Scenario below = fact("amplitude-threshold-below").scenario, state3 = fact("rate-gamma3.9-70hz").scenario;
+  const StateRule watched{60.0};
+  const ObservationWindow w = paper_observation(facts().base, 60.0);
+  const double v_min = observable_velocity_m_s(w);  // 30.4 mm in 60 s: 0.51 mm/s
+  CHECK_THAT(v_min, Catch::Matchers::WithinRel(0.507e-3, 1e-2));
+  // Below A_c the heap creeps up at 0.3 mm/s; everywhere else the paper's own answers.
+  auto creeping = [&](double creep_m_s) {
+    return [=](const Scenario& s) -> std::optional<FactObservation> {
+      if (same_drive(s, below)) return FactObservation{creep_m_s, 0.0, 0};
+      return paper_answer(s);
+    };
+  };
+  CHECK(judge_facts(facts(), creeping(0.3e-3)).experiment_states.right == 9);            // velocity rule: State 3
+  CHECK(judge_facts(facts(), creeping(0.3e-3), watched).experiment_states.right == 10);  // never reaches the hole
+  CHECK(judge_facts(facts(), creeping(1.2 * v_min), watched).experiment_states.right == 9);
+  // A conveying fact must also be fast enough to be seen: the paper's State 3 at 0.2 mm, 70 Hz
+  // at half the watched threshold is a miss, its R_c zero.
+  auto slow_state3 = [&](const Scenario& s) -> std::optional<FactObservation> {
+    if (same_drive(s, state3)) return FactObservation{0.5 * v_min, 0.0, 0};
+    return paper_answer(s);
+  };
+  const FactsReport r = judge_facts(facts(), slow_state3, watched);
+  CHECK(r.experiment_states.right == 9);  // the State 3 fact, whose R_c is then zero too
+  CHECK(r.rates.right == 1);
+  // The paper's DEM facts are its 4 s v_c signs: the watched rule does not apply to them.
+  CHECK(judge_facts(facts(), paper_answer, watched).paper_dem_states.right == 3);
+  CHECK(judge_facts(facts(), paper_answer, watched).experiment_states.right == 10);
 }

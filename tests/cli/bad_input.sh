@@ -180,6 +180,8 @@ expect_refused "facts: a model and a DEM dataset" "excludes" facts -m layered --
 expect_refused "facts: missing DEM dataset" "none.json" facts --dem "$work/none.json" --json f.json
 expect_refused "facts: a scenario given as the facts" "misspelled.toml" facts --facts "$work/misspelled.toml" --json f.json
 expect_refused "facts: --json into a missing folder" "--json" facts --json "$work/no/such/f.json"
+expect_refused "facts: a run watched for no time" "--observe-s" facts --observe-s 0 --json f.json
+expect_refused "facts: a run watched for a negative time" "--observe-s" facts --observe-s -5 --json f.json
 
 # An infeasible search reports its least-violating point and fails (exit 1), so a script sees it.
 err=$(cd "$work" && "$vibcon" optimize --max-gamma 0.5 --evaluations 100 --starts 1 --no-plot \

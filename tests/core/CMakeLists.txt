@@ -3,6 +3,7 @@ vibcon_add_test_suite(core_tests
   fin_profile_test.cpp
   json_difference_test.cpp
   metrics_test.cpp
+  observed_state_test.cpp
   plausibility_test.cpp
   scenario_io_test.cpp
   text_file_test.cpp
