@@ -24,7 +24,7 @@ struct DemOptionsCli {
   dem::RunOptions run;
   dem::DemSettings settings;  // filled by the options generated from the settings table
   std::optional<int> particles;
-  std::optional<double> diameter_min_mm, diameter_max_mm, cover_height_mm;
+  std::optional<double> diameter_min_mm, diameter_max_mm, cover_height_mm, gas_viscosity_pa_s;
   bool discharge_open = false;
 };
 
@@ -90,6 +90,7 @@ void run(DemOptionsCli& o) {
   if (o.diameter_min_mm) s.bed.diameter_min_m = units::mm_to_m(*o.diameter_min_mm);
   if (o.diameter_max_mm) s.bed.diameter_max_m = units::mm_to_m(*o.diameter_max_mm);
   if (o.cover_height_mm) s.trough.cover_height_m = units::mm_to_m(*o.cover_height_mm);
+  if (o.gas_viscosity_pa_s) s.environment.gas_viscosity_pa_s = *o.gas_viscosity_pa_s;
   if (o.discharge_open) s.trough.discharge_open = true;
   const dem::DemSettings& d = o.settings;
 
@@ -149,6 +150,9 @@ void register_dem_command(CLI::App& app) {
   cmd->add_option("--diameter-min-mm", o->diameter_min_mm, "Smallest diameter of a uniform size distribution [mm]")->group(b);
   cmd->add_option("--diameter-max-mm", o->diameter_max_mm, "Largest diameter of a uniform size distribution [mm]")->group(b);
   cmd->add_option("--cover-height-mm", o->cover_height_mm, "Cover plate height above the valley floor [mm], 0: none")->group(b);
+  cmd->add_option("--gas-viscosity-pa-s", o->gas_viscosity_pa_s,
+                  "Viscosity of the gas in the bed's pores [Pa s], in [0, 0.01]: air 1.8e-5, 0 a vacuum (default: the scenario's, 0)")
+      ->group(b);
   cmd->add_flag("--discharge-open", o->discharge_open, "Open +x end: particles leaving it are removed and counted")->group(b);
 
   add_settings_options(*cmd, o->settings, "DEM numerics, preparation and contact laws");

@@ -81,8 +81,11 @@ Scenario build_scenario(const ScenarioOptions& o) {
                      o.frequency_hz.value_or(s.drive.frequency_hz()));
   if (o.planet && o.gravity_m_s2)
     throw InputError("--planet and --gravity-m-s2 exclude each other");
+  // The gravity changes; the pore gas stays the scenario's (set it with the DEM's own option).
+  const double gas_viscosity = s.environment.gas_viscosity_pa_s;
   if (o.planet) s.environment = environment_for_planet(*o.planet);
   if (o.gravity_m_s2) s.environment = Environment{"custom", *o.gravity_m_s2};
+  s.environment.gas_viscosity_pa_s = gas_viscosity;
   if (o.friction) s.material.friction_pw = s.material.friction_pp = *o.friction;
   if (o.restitution) s.material.restitution_pw = s.material.restitution_pp = *o.restitution;
   if (o.particle_diameter_mm) {

@@ -68,6 +68,8 @@ void validate(const Scenario& s) {
   validate(s.bed);
   // From a small moon (Phobos, 0.0057 m/s2) to ten times the Earth's.
   require_in_closed("environment.gravity_m_s2", s.environment.gravity_m_s2, 1e-3, 100.0);
+  // From a vacuum to ten times water's viscosity (air 1.8e-5, CO2 1.5e-5 Pa s).
+  require_in_closed("environment.gas_viscosity_pa_s", s.environment.gas_viscosity_pa_s, 0.0, 1e-2);
   if (s.trough_modes) validate(*s.trough_modes);
   // A vibratory conveyor runs at Gamma of a few to a few tens (the paper's at most 40, a lunar
   // design at Earth's drive some 70); beyond 200 the bed is a gas, which no model here

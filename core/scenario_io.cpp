@@ -113,6 +113,7 @@ void read_bed(TomlTable t, Bed& b) {
 
 void read_environment(TomlTable t, Environment& e) {
   const bool has_g = t.has("gravity_m_s2");
+  const double gas_viscosity = t.number("gas_viscosity_pa_s", e.gas_viscosity_pa_s);
   const std::string planet = t.string("planet", has_g ? "custom" : e.planet);
   if (planet == "custom") {
     if (!has_g) throw InputError(t.where("gravity_m_s2") + ": required when planet = \"custom\"");
@@ -123,6 +124,7 @@ void read_environment(TomlTable t, Environment& e) {
       throw InputError(t.where("gravity_m_s2") +
                        ": give either a named planet or planet = \"custom\" with a gravity");
   }
+  e.gas_viscosity_pa_s = gas_viscosity;
   t.reject_unknown_keys();
 }
 
@@ -208,7 +210,8 @@ nlohmann::json scenario_to_json(const Scenario& s) {
       {"environment",
        {{"planet", s.environment.planet}, {"gravity_m_s2", s.environment.gravity_m_s2}}},
   };
-  // Only when given, so that scenarios without modes keep their hash.
+  // Only when given, so that scenarios without gas or modes keep their hash.
+  if (s.environment.gas_viscosity_pa_s > 0.0) j["environment"]["gas_viscosity_pa_s"] = s.environment.gas_viscosity_pa_s;
   if (s.trough_modes) {
     const TroughModes& tm = *s.trough_modes;
     j["trough_modes"] = {{"first_frequency_hz", tm.first.frequency_hz},

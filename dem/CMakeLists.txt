@@ -2,6 +2,7 @@
 add_library(vibcon_dem
   checkpoint.cpp
   contact_law.cpp
+  gas_drag.cpp
   preparation.cpp
   probes.cpp
   run.cpp

@@ -118,6 +118,8 @@ DemSystem::DemSystem(const Scenario& s, const DemSettings& d, double time_step_s
       gravity_{s.gravity_along(), 0.0, s.gravity_normal()},
       box_(periodic_box(s, d)),
       walls_(s, box_.periodic_x, box_.periodic_y),
+      gas_(s, box_.periodic_x ? 0.5 * box_.length_x : walls_.half_length_m(),
+           box_.periodic_y ? 0.5 * box_.length_y : walls_.half_width_m(), box_.periodic_x, box_.periodic_y),
       skin_m_(d.skin_fraction * s.bed.diameter_max_m) {
   if (normal_law_ == NormalLaws::size || tangential_law_ == TangentialLaws::size ||
       rolling_law_ == RollingLaws::size || cohesion_law_ == CohesionLaws::size)
@@ -430,6 +432,11 @@ void DemSystem::step() {
     rebuild(nullptr);
   }
   compute_forces(dt_);
+  if (gas_.active()) {
+    const double t0 = omp_get_wtime(), t = time();
+    gas_.compute(particles_, trough_x(t), trough_z(t), trough_vz(t), gas_fz_);
+    times_.integration += omp_get_wtime() - t0;
+  }
   gather_and_kick();
 }
 
@@ -452,6 +459,7 @@ void DemSystem::gather_and_kick() {
   const V3 *pair_force = pair_force_.data(), *pair_torque_i = pair_torque_i_.data(),
            *pair_torque_j = pair_torque_j_.data();
   const V3 *wall_force = wall_force_.data(), *wall_torque = wall_torque_.data();
+  const double* gas_fz = gas_.active() ? gas_fz_.data() : nullptr;
   parallel_blocks(m, threads_, [&](long begin, long end) {
     for (long k = begin; k < end; ++k) {
       V3 f{}, tq{};
@@ -473,6 +481,8 @@ void DemSystem::gather_and_kick() {
       ty[k] = tq.y;
       tz[k] = tq.z;
     }
+    if (gas_fz)
+      for (long k = begin; k < end; ++k) fz[k] += gas_fz[k];
     half_kick(p, begin, end, half, g);
   });
   times_.integration += omp_get_wtime() - t2;

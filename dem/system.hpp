@@ -1,7 +1,7 @@
 // The DEM state and its time step: particles, pair list, walls moving with the drive, and the
 // velocity-Verlet integration of translation and rotation. One step is
 //   kick (half) + drift -> [rebuild the pair list if a particle moved half the skin]
-//   -> pair contacts -> wall contacts -> gather + kick (half).
+//   -> pair contacts -> wall contacts -> [pore gas drag] -> gather + kick (half).
 // Each contact writes only its own slots and each particle gathers its contacts in the
 // canonical order, so the result does not depend on the number of threads.
 #pragma once
@@ -12,6 +12,7 @@
 
 #include "core/scenario.hpp"
 #include "dem/contact_law.hpp"
+#include "dem/gas_drag.hpp"
 #include "dem/pair_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/settings.hpp"
@@ -140,6 +141,7 @@ class DemSystem {
   V3 gravity_;
   PeriodicBox box_;  // before walls_: the walls follow its periodic directions
   TroughWalls walls_;
+  GasDrag gas_;
   double skin_m_;
   double ceiling_m_ = 1.0;
   int threads_ = 1;
@@ -150,6 +152,7 @@ class DemSystem {
   std::vector<double> pair_normal_;
   std::vector<V3> wall_force_, wall_torque_;
   std::vector<char> leaving_;
+  std::vector<double> gas_fz_;  // the pore gas's normal force on each particle (empty: no gas)
 
   double time_origin_ = 0.0;
   std::uint64_t steps_ = 0;

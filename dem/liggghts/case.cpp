@@ -52,6 +52,9 @@ CasePlan plan_case(const Scenario& s, const DemSettings& d, const RunOptions& o)
   validate(d, s);
   validate(o);
   refuse_unsupported(d, o);
+  if (s.environment.gas_viscosity_pa_s > 0.0)
+    throw InputError("environment.gas_viscosity_pa_s = " + format_number(s.environment.gas_viscosity_pa_s) +
+                     ": the LIGGGHTS deck has no pore gas (LIGGGHTS needs a CFD coupling for it); run the embedded engine, or 0");
   CasePlan p;
   p.particles = s.bed.particle_count;
   const double d_max = s.bed.diameter_max_m, d_mean = 0.5 * (s.bed.diameter_min_m + s.bed.diameter_max_m);

@@ -175,6 +175,9 @@ for engine in embedded liggghts; do
     dem --engine "$engine" --cohesion-law sjkr --cohesion-energy-density-j-m3 -1 -o "$work/out/run" --duration-s 0.01
 done
 expect_refused "dem: unknown cohesion law" "none or sjkr" dem --cohesion-law jkr -o "$work/out/run" --duration-s 0.01
+# The pore gas: a negative viscosity, and the LIGGGHTS deck, which has none.
+expect_refused "dem: negative gas viscosity" "gas_viscosity_pa_s" dem --gas-viscosity-pa-s -1e-5 -o "$work/out/run" --duration-s 0.01
+expect_refused "dem (liggghts): pore gas" "no pore gas" dem --engine liggghts --gas-viscosity-pa-s 1.8e-5 -o "$work/out/run" --duration-s 0.01
 
 expect_refused "facts: a model and a DEM dataset" "excludes" facts -m layered --dem "$work/none.json" --json f.json
 expect_refused "facts: missing DEM dataset" "none.json" facts --dem "$work/none.json" --json f.json

@@ -47,3 +47,14 @@ TEST_CASE("planet names are case-insensitive, and an unknown one lists the plane
   CHECK_THROWS_WITH(vibcon::environment_for_planet("Jupiter"), Catch::Contains("earth, moon, mars"));
   CHECK(vibcon::read_scenario_text("[environment]\nplanet = \"Moon\"\n", "case").environment.gravity_m_s2 == 1.62);
 }
+
+TEST_CASE("the pore gas is read, written only when present, and refused out of range") {
+  const auto air = vibcon::read_scenario_text("[environment]\nplanet = \"earth\"\ngas_viscosity_pa_s = 1.8e-5\n", "air.toml");
+  CHECK(air.environment.gas_viscosity_pa_s == 1.8e-5);
+  CHECK(vibcon::read_scenario_text(vibcon::scenario_to_toml(air), "roundtrip").environment.gas_viscosity_pa_s == 1.8e-5);
+  CHECK(vibcon::scenario_to_json(air)["environment"]["gas_viscosity_pa_s"] == 1.8e-5);
+  // Without gas the JSON (and so every hash and run key taken of it) is what it was before.
+  CHECK_FALSE(vibcon::scenario_to_json(vibcon::paper_scenario())["environment"].contains("gas_viscosity_pa_s"));
+  CHECK_THROWS_WITH(vibcon::read_scenario_text("[environment]\ngas_viscosity_pa_s = -1\n", "bad.toml"),
+                    Catch::Contains("environment.gas_viscosity_pa_s"));
+}

@@ -2,6 +2,7 @@ vibcon_add_test_suite(dem_tests
   contact_test.cpp
   contact_laws_test.cpp
   cohesion_test.cpp
+  gas_drag_test.cpp
   checkpoint_test.cpp
   conservation_test.cpp
   heap_slice_test.cpp
