@@ -19,6 +19,7 @@ add_executable(vibcon
   gnuplot.cpp
   scenario_options.cpp
   sweep_command.cpp
+  sweep_plot.cpp
   verify_command.cpp
 )
 target_link_libraries(vibcon PRIVATE vibcon_models vibcon_optimize vibcon_dem_liggghts vibcon_calibrate

@@ -26,7 +26,8 @@ PlotFiles render_plot(const std::string& prefix, const std::string& body, int wi
   const std::string script = "set terminal pngcairo size " + size + " font 'DejaVu Sans,11'\n" +
                              "set output '" + tmp_png + "'\n" + body + "\nunset output\n" +
                              "set terminal svg size " + size + " dynamic font 'DejaVu Sans,11'\n" +
-                             "set output '" + tmp_svg + "'\nreplot\nunset output\n";
+                             // The body again, not replot: replot repeats only the last panel of a multiplot.
+                             "set output '" + tmp_svg + "'\n" + body + "\nunset output\n";
   write_file_atomically(script_path, script);
   const std::string cmd = "gnuplot '" + script_path + "' 2>'" + prefix + ".gnuplot.log'";
   const int rc = std::system(cmd.c_str());

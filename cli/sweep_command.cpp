@@ -1,6 +1,7 @@
 // `vibcon sweep`: a grid over amplitude, frequency, inclination and fin geometry through one
-// model, in parallel, to CSV with provenance, plus a plot (a v_c or R_c map like the paper's
-// Fig. 9 for two varying axes, a line plot for one).
+// model, in parallel, to CSV with provenance, plus plots (cli/sweep_plot.hpp: a state map and
+// a v_c or R_c map like the paper's Fig. 9 for two varying axes, one pair per value of a third,
+// a line plot for one).
 #include <omp.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include "cli/gnuplot.hpp"
 #include "cli/model_options.hpp"
 #include "cli/scenario_options.hpp"
+#include "cli/sweep_plot.hpp"
 #include "core/data_paths.hpp"
 #include "core/design_variables.hpp"
 #include "core/input_error.hpp"
@@ -106,64 +108,6 @@ void write_csv(const std::string& path, const std::vector<SweepAxis>& axes,
   f.commit();
 }
 
-std::string axis_label(const std::string& var) {
-  if (var == "amplitude_mm") return "amplitude A [mm]";
-  if (var == "frequency_hz") return "frequency f [Hz]";
-  if (var == "incline_deg") return "inclination theta [deg]";
-  if (var == "fin_height_mm") return "fin height h_F [mm]";
-  return var;
-}
-
-// Column numbers in the CSV (1-based for gnuplot).
-std::string plot_script(const std::vector<SweepAxis>& axes, const std::string& csv,
-                        const std::string& metric, const std::string& title) {
-  std::vector<const SweepAxis*> varying;
-  for (const auto& a : axes)
-    if (a.values.size() > 1) varying.push_back(&a);
-  const int n_axes = static_cast<int>(axes.size());
-  const int col_vc = n_axes + 2, col_se = n_axes + 3, col_rc = n_axes + 6;
-  const int col = metric == "R_c" ? col_rc : col_vc;
-  const std::string zlabel = metric == "R_c" ? "R_c [1/s]" : "v_c [mm/s]";
-  auto column_of = [&](const SweepAxis* a) { return static_cast<int>(a - axes.data()) + 1; };
-  std::string s = "set datafile separator ','\nset title \"" + title + "\" noenhanced\n";
-  s += "set key off\nset grid\n";
-  if (varying.size() == 1) {
-    const int cx = column_of(varying[0]);
-    s += "set xlabel '" + axis_label(varying[0]->variable) + "' noenhanced\nset ylabel '" +
-         zlabel + "' noenhanced\nset xzeroaxis lt -1\n";
-    if (metric == "R_c")
-      s += "plot '" + csv + "' using " + std::to_string(cx) + ":" + std::to_string(col) +
-           " with linespoints lw 2 pt 7\n";
-    else
-      s += "plot '" + csv + "' using " + std::to_string(cx) + ":" + std::to_string(col) + ":" +
-           std::to_string(col_se) + " with yerrorlines lw 2 pt 7\n";
-  } else {
-    // x: the first varying axis, y: the second; a heat map with the zero contour.
-    const int cx = column_of(varying[0]), cy = column_of(varying[1]);
-    s += "set xlabel '" + axis_label(varying[0]->variable) + "' noenhanced\nset ylabel '" +
-         axis_label(varying[1]->variable) + "' noenhanced\nset cblabel '" + zlabel +
-         "' noenhanced\n";
-    // One filled cell per grid point, half the smallest spacing wide, coloured by the metric on
-    // a blue-white-red scale centred on zero (blue: State 2 direction, red: conveyed).
-    auto half_gap = [](const SweepAxis* a) {
-      double g = 0.0;
-      for (size_t i = 1; i < a->values.size(); ++i) {
-        const double d = std::abs(a->values[i] - a->values[i - 1]);
-        if (d > 0.0 && (g == 0.0 || d < g)) g = d;
-      }
-      return std::to_string(0.5 * g);
-    };
-    s += "set palette defined (-1 'blue', 0 'white', 1 'red')\n";
-    s += "stats '" + csv + "' using " + std::to_string(col) + " nooutput\n";
-    s += "m = (abs(STATS_min) > abs(STATS_max) ? abs(STATS_min) : abs(STATS_max))\n";
-    s += "if (m == 0) m = 1\nset cbrange [-m:m]\nset style fill solid 1.0 noborder\n";
-    s += "plot '" + csv + "' using " + std::to_string(cx) + ":" + std::to_string(cy) + ":(" +
-         half_gap(varying[0]) + "):(" + half_gap(varying[1]) + "):" + std::to_string(col) +
-         " with boxxyerror lc palette\n";
-  }
-  return s;
-}
-
 void run(const SweepOptionsCli& o) {
   require_writable_output("--output", o.output);
   if (!o.plot_prefix.empty()) require_writable_output("--plot", o.plot_prefix + ".png");
@@ -174,9 +118,10 @@ void run(const SweepOptionsCli& o) {
   const ParameterValues& params = choice.parameters;
   const std::vector<SweepAxis> axes = build_axes(o);
   const std::vector<SweepPoint> points = expand_grid(base, axes);
-  size_t varying = 0;
-  for (const auto& a : axes) varying += a.values.size() > 1;
-  const bool plot = !o.no_plot && varying >= 1 && varying <= 2;
+  std::vector<std::string> varying;
+  for (const auto& a : axes)
+    if (a.values.size() > 1) varying.push_back(a.variable);
+  const bool plot = !o.no_plot && varying.size() >= 1 && varying.size() <= 3;
   if (plot) require_gnuplot();
   const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
 
@@ -193,13 +138,19 @@ void run(const SweepOptionsCli& o) {
   const std::optional<CalibratedRange>& range = choice.range;
   write_csv(o.output, axes, points, preds, base, model.name(), o.preset, calibration, range);
   std::string plot_note;
-  if (plot) {
+  if (!o.no_plot) {
+    SweepPlotInput in{axes, points, preds, base, o.output, o.plot_metric,
+                      "vibcon sweep: " + model.name() + " model, " + base.name + (o.preset.empty() ? "" : " (" + o.preset + ")"),
+                      range, {}};
+    if (varying.size() >= 2) in.facts = facts_in_plane(base, varying[0], varying[1]);
+    std::string why_none;
     std::string prefix = o.plot_prefix;
     if (prefix.empty()) prefix = std::filesystem::path(o.output).replace_extension("").string();
-    const std::string title = "vibcon sweep: " + model.name() + " model, " + base.name +
-                              (o.preset.empty() ? "" : " (" + o.preset + ")");
-    const auto files = render_plot(prefix, plot_script(axes, o.output, o.plot_metric, title));
-    plot_note = files.png + ", " + files.svg;
+    for (const PlannedPlot& p : plan_sweep_plots(in, why_none)) {
+      const auto files = render_plot(prefix + p.suffix, p.script, p.width_px, p.height_px);
+      plot_note += (plot_note.empty() ? "" : ", ") + files.png + ", " + files.svg;
+    }
+    if (plot_note.empty()) plot_note = why_none;
   }
   int states[4] = {0, 0, 0, 0};
   size_t best = 0, unsteady = 0;

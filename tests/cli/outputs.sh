@@ -60,5 +60,18 @@ for f in a.csv a.png a.svg; do [ -s "$f" ] || fail "sweep did not write $f"; don
 for f in map.png map.svg; do [ -s "$f" ] || fail "map sweep did not write $f"; done
 diff <(grep -v '^#' map.csv) <(grep -v '^#' map2.csv) >/dev/null || fail "sweep not reproducible"
 [ "$(grep -vc '^#' map.csv)" -eq 7 ] || fail "map sweep row count"
+# The map pair: a state map, and a v_c map clipped at the fastest steady State 3 of the CSV,
+# the fixed values in the title, the paper's states marked where they fall.
+for t in "flow state" "clipped at" "theta = 5 deg, tan alpha = 2, tan beta = 0.5, h_F = 0.4 mm" "the paper's experiment"; do
+  grep -qF "$t" map.svg || fail "map plot lacks '$t'"
+done
+# columns: A, f, gamma, v_c (4), se, spread, state (7), R_c, tips, steady (10)
+fastest=$(grep -v '^#' map.csv | tail -n +2 | awk -F, '$7 == 3 && $10 == 1 && (m == "" || $4 > m) { m = $4 } END { printf "%.3g", m }')
+grep -qF "clipped at +-$fastest (" map.svg || fail "map colour scale is not the fastest steady State 3 ($fastest mm/s)"
+"$vibcon" sweep --amplitudes-mm 0.3,0.6 --frequencies-hz 40,60 --inclines-deg 1,5 -o map3.csv -q >/dev/null
+for f in map3-incline_deg-1.png map3-incline_deg-5.svg; do [ -s "$f" ] || fail "3-axis sweep did not write $f"; done
+grep -qF "theta = 1 deg" map3-incline_deg-1.svg || fail "3-axis map title lacks its theta"
+"$vibcon" sweep --amplitudes-mm 0.3,0.6 --frequencies-hz 40,60 --inclines-deg 1,5 --tan-alphas 2,3 -o map4.csv \
+  | grep -q "no plot: 4 axes vary" || fail "4-axis sweep does not say why it has no plot"
 ls ./*.partial* 2>/dev/null && fail "partial files left behind"
 echo "outputs: 1 passed, 0 failed"
