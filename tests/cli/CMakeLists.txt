@@ -27,3 +27,7 @@ add_test(NAME cli_campaign_shards_merge_to_the_one_process_dataset
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_shards.sh $<TARGET_FILE:vibcon>)
 set_tests_properties(cli_campaign_shards_merge_to_the_one_process_dataset
   PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+add_test(NAME cli_dem_killed_and_resumed_is_bit_identical
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dem_kill_resume.sh $<TARGET_FILE:vibcon>)
+set_tests_properties(cli_dem_killed_and_resumed_is_bit_identical
+  PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
