@@ -83,6 +83,16 @@ void validate(const DemSettings& d, const Scenario& s) {
       throw_bad_field("[dem] hopper_center_x_mm", units::m_to_mm(d.hopper_center_x_m),
                       "the hopper must lie over the trough");
   }
+  // The drive starts at t = 0 on the settled bed. Without a soft start, a normal motion whose
+  // phase has the floor above its rest position at t = 0 moves it into the bed within one step,
+  // an overlap the contacts answer by throwing grains out at metres per second. (A floor that
+  // starts below its rest position only lets the bed drop a few micrometres.)
+  const double z0_m = s.drive.z(0.0);
+  if (d.drive_ramp_periods <= 0.0 && z0_m > 0.005 * s.bed.diameter_min_m)
+    throw_bad_field("[dem] drive_ramp_periods", d.drive_ramp_periods,
+                    "must be > 0 (a soft start) when the drive's normal motion starts the floor " +
+                        format_number(1e6 * z0_m, 3) +
+                        " um above its rest position (its phase, or the trough mode's), which would push the floor into the bed at once");
 }
 
 }  // namespace vibcon::dem

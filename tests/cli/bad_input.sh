@@ -175,6 +175,8 @@ for engine in embedded liggghts; do
     dem --engine "$engine" --cohesion-law sjkr --cohesion-energy-density-j-m3 -1 -o "$work/out/run" --duration-s 0.01
 done
 expect_refused "dem: unknown cohesion law" "none or sjkr" dem --cohesion-law jkr -o "$work/out/run" --duration-s 0.01
+# A normal motion that starts the floor above its rest position needs a soft start.
+expect_refused "dem: normal motion starting into the bed" "ramp-periods = 0: must be > 0" dem --normal-ratio 0.1 --normal-phase-deg 90 -o "$work/out/run" --duration-s 0.01
 # The pore gas: a negative viscosity, and the LIGGGHTS deck, which has none.
 expect_refused "dem: negative gas viscosity" "gas_viscosity_pa_s" dem --gas-viscosity-pa-s -1e-5 -o "$work/out/run" --duration-s 0.01
 expect_refused "dem (liggghts): pore gas" "no pore gas" dem --engine liggghts --gas-viscosity-pa-s 1.8e-5 -o "$work/out/run" --duration-s 0.01
