@@ -31,13 +31,24 @@ def state(v_mm_s):
     return 3 if v_mm_s >= 0.05 else 2 if v_mm_s <= -0.05 else 1
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def point_text(overrides):
+    """A campaign point's drive and inclination as a table cell."""
+    o = overrides
+    return f"{o.get('amplitude_mm')} mm, {o.get('frequency_hz')} Hz, {o.get('incline_deg', 5.0)} deg" + (
+        ", smooth" if o.get("smooth_floor") else "")
+
+
+def manifest_and_cache(description):
+    """The command line every script here takes: a manifest and an optional cache folder."""
+    ap = argparse.ArgumentParser(description=description)
     ap.add_argument("manifest")
     ap.add_argument("--cache")
     a = ap.parse_args()
-    cache = cache_dir(a.cache)
-    manifest = json.load(open(a.manifest))
+    return json.load(open(a.manifest)), cache_dir(a.cache)
+
+
+def main():
+    manifest, cache = manifest_and_cache(__doc__.splitlines()[0])
     print("| run | point | v_c all (sd, periods) | state | v_c second half | state | last period |")
     print("|---|---|---|---|---|---|---|")
     for run in manifest["runs"]:
@@ -51,9 +62,7 @@ def main():
         if not measured:
             continue
         late = measured[len(measured) // 2:]
-        o = run["overrides"]
-        point = f"{o.get('amplitude_mm')} mm, {o.get('frequency_hz')} Hz, {o.get('incline_deg', 5.0)} deg" + (
-            ", smooth" if o.get("smooth_floor") else "")
+        point = point_text(run["overrides"])
         whole = statistics.fmean(measured)
         sd = statistics.stdev(measured) if len(measured) > 1 else 0.0
         late_mean = statistics.fmean(late)

@@ -10,14 +10,13 @@ from the run cache. Usage:
 
     bench/ground_truth/layers.py data/manifests/facts-slice.json [--cache DIR]
 """
-import argparse
 import csv
 import json
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from late_window import cache_dir, state  # noqa: E402
+from late_window import manifest_and_cache, point_text, state  # noqa: E402
 
 
 def layer_means(rows, period_s, transient_periods):
@@ -40,12 +39,7 @@ def layer_means(rows, period_s, transient_periods):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("manifest")
-    ap.add_argument("--cache")
-    a = ap.parse_args()
-    cache = cache_dir(a.cache)
-    manifest = json.load(open(a.manifest))
+    manifest, cache = manifest_and_cache(__doc__.splitlines()[0])
     print("| run | point | v_c (state) | bottom | middle | top |")
     print("|---|---|---|---|---|---|")
     for run in manifest["runs"]:
@@ -56,13 +50,11 @@ def main():
             print(f"| {run['id']} | {json.dumps(run['overrides'])} | not in the cache | | | |")
             continue
         result = json.load(open(os.path.join(folder, "result.json")))
-        o = run["overrides"]
         rows = list(csv.DictReader(open(os.path.join(folder, "timeseries.csv"))))
-        means, periods = layer_means(rows, 1.0 / o["frequency_hz"], result["transient_periods_skipped"])
+        means, periods = layer_means(rows, 1.0 / run["overrides"]["frequency_hz"], result["transient_periods_skipped"])
         if means is None:
             continue
-        point = f"{o.get('amplitude_mm')} mm, {o.get('frequency_hz')} Hz, {o.get('incline_deg', 5.0)} deg" + (
-            ", smooth" if o.get("smooth_floor") else "")
+        point = point_text(run["overrides"])
         v = run["v_c_mm_s"]
         print(f"| {run['id']} | {point} | {v:+.2f} ({state(v)}) | " + " | ".join(f"{m:+.2f}" for m in means) + " |")
 
