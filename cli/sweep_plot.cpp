@@ -102,6 +102,45 @@ std::string line_script(const SweepPlotInput& in, size_t axis) {
   return s;
 }
 
+// What is drawn over both maps: the calibrated range as a box, the paper's facts as labelled
+// circles, points outside the range crossed; `settings` before the plots, `key_entries` after
+// each plot's cells.
+struct Overlays {
+  std::string settings, key_entries;
+};
+
+struct Box {
+  double x0, x1, y0, y1;
+};
+
+Overlays plane_overlays(const SweepPlotInput& in, const SweepAxis& ax, const SweepAxis& ay, Box view, const std::string& row,
+                        const std::string& cx, const std::string& cy, bool third_axis) {
+  Overlays o;
+  bool box = false;
+  if (in.range) {  // where both axes are quantities of the range
+    const QuantityRange* rx = find_range(*in.range, ax.variable);
+    const QuantityRange* ry = find_range(*in.range, ay.variable);
+    box = rx && ry;
+    if (box)
+      o.settings += "set object 1 rect from " + num(rx->lower) + "," + num(ry->lower) + " to " + num(rx->upper) + "," +
+                    num(ry->upper) + " front fillstyle empty border lc rgb 'black' dashtype 2 lw 2\n";
+  }
+  int label = 0;
+  for (const FactMark& f : in.facts) {
+    if (third_axis) break;  // the facts lie in the base's plane only
+    if (f.x < view.x0 || f.x > view.x1 || f.y < view.y0 || f.y > view.y1) continue;
+    o.settings += "set label " + std::to_string(++label) + " \"" + state_label(f.states) + "\" at " + num(f.x) + "," +
+                  num(f.y) + " front point pt 6 ps 2 lw 2 lc rgb 'black' offset char 0.8,0.8 tc rgb 'black' font ',10'\n";
+  }
+  const Columns c = columns_of(in);
+  if (c.in_range)
+    o.key_entries += ", '' using (" + row + " && $" + std::to_string(c.in_range) + " == 0 ? $" + cx + " : 1/0):" + cy +
+                     " with points pt 2 ps 0.8 lc rgb 'black' title 'outside the calibrated range'";
+  if (label) o.key_entries += ", 1/0 with points pt 6 ps 2 lw 2 lc rgb 'black' title \"the paper's experiment (its state)\"";
+  if (box) o.key_entries += ", 1/0 with lines dashtype 2 lw 2 lc rgb 'black' title 'calibrated range'";
+  return o;
+}
+
 // The pair of maps over axes ix (x) and iy (y); with a third axis iz, only its rows at z_value.
 std::string map_script(const SweepPlotInput& in, size_t ix, size_t iy, std::optional<std::pair<size_t, double>> third) {
   const Columns c = columns_of(in);
@@ -137,28 +176,10 @@ std::string map_script(const SweepPlotInput& in, size_t ix, size_t iy, std::opti
   s += "set grid front\nset xrange [" + num(x0) + ":" + num(x1) + "]\nset yrange [" + num(y0) + ":" + num(y1) + "]\n";
   s += "set xlabel '" + axis_label(ax.variable) + "' noenhanced\nset ylabel '" + axis_label(ay.variable) + "' noenhanced\n";
   s += "set style fill solid 1.0 noborder\nset key below left Left reverse noenhanced\n";
-  // The calibrated range, where both axes are quantities of it.
-  if (in.range) {
-    const QuantityRange* rx = find_range(*in.range, ax.variable);
-    const QuantityRange* ry = find_range(*in.range, ay.variable);
-    if (rx && ry)
-      s += "set object 1 rect from " + num(rx->lower) + "," + num(ry->lower) + " to " + num(rx->upper) + "," +
-           num(ry->upper) + " front fillstyle empty border lc rgb 'black' dashtype 2 lw 2\n";
-  }
-  int label = 0;
-  for (const FactMark& f : in.facts) {
-    if (third) break;  // the facts lie in the base's plane only
-    if (f.x < x0 || f.x > x1 || f.y < y0 || f.y > y1) continue;
-    s += "set label " + std::to_string(++label) + " \"" + state_label(f.states) + "\" at " + num(f.x) + "," + num(f.y) +
-         " front point pt 6 ps 2 lw 2 lc rgb 'black' offset char 0.8,0.8 tc rgb 'black' font ',10'\n";
-  }
+  const Overlays over = plane_overlays(in, ax, ay, {x0, x1, y0, y1}, row, cx, cy, third.has_value());
+  s += over.settings;
   const std::string cells = "'" + in.csv_path + "' using (" + row + " ? $" + cx + " : 1/0):" + cy + ":(" + hx + "):(" + hy + "):";
-  std::string extras;
-  if (c.in_range)
-    extras += ", '' using (" + row + " && $" + std::to_string(c.in_range) + " == 0 ? $" + cx + " : 1/0):" + cy +
-              " with points pt 2 ps 0.8 lc rgb 'black' title 'outside the calibrated range'";
-  if (label) extras += ", 1/0 with points pt 6 ps 2 lw 2 lc rgb 'black' title \"the paper's experiment (its state)\"";
-  if (s.find("set object 1") != std::string::npos) extras += ", 1/0 with lines dashtype 2 lw 2 lc rgb 'black' title 'calibrated range'";
+  const std::string& extras = over.key_entries;
 
   // Left: the flow state, four flat colours.
   s += "set title 'flow state' noenhanced\n";
