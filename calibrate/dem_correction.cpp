@@ -10,6 +10,7 @@
 #include "core/data_paths.hpp"
 #include "core/input_error.hpp"
 #include "core/metrics.hpp"
+#include "core/similarity.hpp"
 #include "core/text_file.hpp"
 #include "core/units.hpp"
 
@@ -106,18 +107,27 @@ const std::vector<std::string>& correction_quantities() {
   return names;
 }
 
+std::vector<std::string> outside_correction_box(const DemCorrection& c, const Scenario& s) {
+  return outside_range_by_similarity(c.range, s);
+}
+
 CorrectedVelocity corrected_velocity(const DemCorrection& c, const Scenario& s, double model_m_s) {
-  const auto outside = outside_calibrated_range(c.range, s);
+  const auto outside = outside_correction_box(c, s);
   if (!outside.empty()) {
     std::string text = "the DEM correction answers only inside the box of its training points:";
     for (const auto& line : outside) text += " " + line + ";";
     throw InputError(text);
   }
-  std::vector<double> q;
-  for (const auto& name : correction_quantities()) q.push_back(calibrated_quantity(s, name));
-  const Eigen::VectorXd x = scaled_inputs(c.range, c.velocity_scale_m_s, q, model_m_s);
-  const double v = c.gp.mean(x) * c.velocity_scale_m_s;
-  const double sd = c.gp.standard_deviation(x) * c.velocity_scale_m_s;
+  // Trained at one gravity, it answers at another for the similar scenario (the model obeys the
+  // law exactly, the DEM within its noise), the velocities scaled into it and back.
+  const auto image = similar_image_for_range(c.range, s);
+  const Scenario& asked = image ? image->scenario : s;
+  const double k = image ? image->velocity_factor : 1.0;
+  std::vector<double> quantities;
+  for (const auto& name : correction_quantities()) quantities.push_back(calibrated_quantity(asked, name));
+  const Eigen::VectorXd x = scaled_inputs(c.range, c.velocity_scale_m_s, quantities, model_m_s * k);
+  const double v = c.gp.mean(x) * c.velocity_scale_m_s / k;
+  const double sd = c.gp.standard_deviation(x) * c.velocity_scale_m_s / k;
   return {v, sd, classify_flow(v), classify_flow(v - 2.0 * sd), classify_flow(v + 2.0 * sd)};
 }
 

@@ -54,8 +54,12 @@ struct CorrectedVelocity {
 };
 
 // The correction at a scenario where the model gave model_m_s; InputError naming the
-// quantities outside the training box.
+// quantities outside the training box. Trained at one gravity, it answers at another through
+// the similarity law (core/similarity.hpp): for the similar scenario at its training gravity,
+// the velocities scaled by sqrt(g_train / g) into it and back.
 CorrectedVelocity corrected_velocity(const DemCorrection& c, const Scenario& s, double model_m_s);
+// The quantities of s outside the box, judged as corrected_velocity judges them (empty: inside).
+std::vector<std::string> outside_correction_box(const DemCorrection& c, const Scenario& s);
 
 // Trains on points whose model v_c is already known (model_m_s, one per point). InputError for
 // fewer than 10 points, a smooth floor, or a point without a DEM v_c.

@@ -91,7 +91,7 @@ VerifySummary verify_corrected(const Model& model, const DemCorrection& correcti
       ++left_out_trained;
       continue;
     }
-    const auto outside = outside_calibrated_range(correction.range, p.scenario);
+    const auto outside = outside_correction_box(correction, p.scenario);
     if (!outside.empty()) {
       left_out.push_back(p.id + ": outside the correction's box (" + outside.front() + ")");
       continue;

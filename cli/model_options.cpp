@@ -35,15 +35,20 @@ std::optional<calibrate::Calibration> calibration_of(const ModelOptions& o, cons
 
 nlohmann::json calibrated_range_report(const std::optional<CalibratedRange>& range, const Scenario& s) {
   if (!range) return nullptr;
-  const std::vector<std::string> outside = outside_calibrated_range(*range, s);
-  return {{"inside", outside.empty()}, {"outside", outside}};
+  const std::vector<std::string> outside = outside_range_by_similarity(*range, s);
+  nlohmann::json j = {{"inside", outside.empty()}, {"outside", outside}};
+  if (const auto image = similar_image_for_range(*range, s)) j["by_similarity"] = image->note;
+  return j;
 }
 
 std::string calibrated_range_line(const std::optional<CalibratedRange>& range, const Scenario& s,
                                   const std::string& label) {
   if (!range) return "";
-  const std::vector<std::string> outside = outside_calibrated_range(*range, s);
-  if (outside.empty()) return "inside the range of the DEM points behind " + label;
+  const std::vector<std::string> outside = outside_range_by_similarity(*range, s);
+  if (outside.empty()) {
+    const auto image = similar_image_for_range(*range, s);
+    return "inside the range of the DEM points behind " + label + (image ? " (" + image->note + ")" : "");
+  }
   std::string line = "OUTSIDE the range of the DEM points behind " + label + " (an extrapolation): ";
   for (size_t i = 0; i < outside.size(); ++i) line += (i ? "; " : "") + outside[i];
   return line;

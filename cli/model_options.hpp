@@ -10,6 +10,7 @@
 
 #include "calibrate/dem_correction.hpp"
 #include "core/calibrated_range.hpp"
+#include "core/similarity.hpp"
 #include "models/model.hpp"
 
 namespace vibcon::cli {

@@ -191,7 +191,7 @@ void fail_if_infeasible(const DesignResult& r) {
 void steer_by_correction(DesignProblem& p, const std::shared_ptr<const calibrate::DemCorrection>& correction) {
   keep_within_calibrated_range(p, correction->range, "--dem-correction");
   p.velocity_estimate = [correction](const Scenario& s, const Prediction& pred) {
-    if (!outside_calibrated_range(correction->range, s).empty()) return VelocityEstimate{-1.0, 0.0};
+    if (!calibrate::outside_correction_box(*correction, s).empty()) return VelocityEstimate{-1.0, 0.0};
     const auto v = calibrate::corrected_velocity(*correction, s, pred.conveying_velocity_m_s);
     return VelocityEstimate{v.v_c_m_s, v.standard_deviation_m_s};
   };

@@ -102,7 +102,7 @@ void write_csv(const std::string& path, const std::vector<SweepAxis>& axes,
         << units::m_to_mm(p.standard_error_m_s) << "," << units::m_to_mm(p.period_spread_m_s)
         << "," << state_number(p.state) << "," << p.conveying_rate_per_s << ","
         << p.tips_crossed_per_period << "," << (p.steady ? 1 : 0) << "," << p.periods_simulated;
-    if (range) out << "," << (outside_calibrated_range(*range, points[i].scenario).empty() ? 1 : 0);
+    if (range) out << "," << (outside_range_by_similarity(*range, points[i].scenario).empty() ? 1 : 0);
     out << "\n";
   }
   f.commit();
@@ -171,7 +171,7 @@ void run(const SweepOptionsCli& o) {
     std::printf(" %s = %g", axes[a].variable.c_str(), points[best].values[a]);
   if (range) {
     size_t inside = 0;
-    for (const auto& pt : points) inside += outside_calibrated_range(*range, pt.scenario).empty();
+    for (const auto& pt : points) inside += outside_range_by_similarity(*range, pt.scenario).empty();
     std::printf("\n  range     %zu of %zu points inside the range of the DEM points behind %s",
                 inside, points.size(), calibration.c_str());
   }

@@ -17,6 +17,7 @@ add_library(vibcon_core
   run_cache_directory.cpp
   scenario.cpp
   scenario_io.cpp
+  similarity.cpp
   text_file.cpp
   toml_reader.cpp
   trough_mesh.cpp

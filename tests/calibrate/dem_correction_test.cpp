@@ -112,10 +112,34 @@ TEST_CASE("dem correction: answers only inside the box of its training points", 
   const DemCorrection c = train(points, all_in("a", points.size()));
   const DataPoint far = point("far", 0.9, 50.0, 5.0);
   CHECK_THROWS_WITH(corrected_velocity(c, far.scenario, 0.0), Catch::Contains("amplitude_mm"));
+  // On the Moon at the same frequency: the similar Earth scenario has f x 2.46, outside the box.
   Scenario moon = points.front().scenario;
   moon.environment = environment_for_planet("moon");
-  CHECK_THROWS_WITH(corrected_velocity(c, moon, 0.0), Catch::Contains("gravity"));
+  CHECK_THROWS_WITH(corrected_velocity(c, moon, 0.0), Catch::Contains("frequency_hz") && Catch::Contains("similar"));
+  // A trough mode has no similar image: refused for the gravity.
+  Scenario moded = points.front().scenario;
+  moded.trough_modes = TroughModes{};
+  moded.environment = environment_for_planet("moon");
+  CHECK_THROWS_WITH(corrected_velocity(c, moded, 0.0), Catch::Contains("gravity_m_s2"));
   CHECK_NOTHROW(corrected_velocity(c, points.front().scenario, 0.0));
+}
+
+TEST_CASE("dem correction: under another gravity it answers the similar scenario's answer, scaled", "[calibrate][correction]") {
+  const auto points = scatter("p", 20, 7);
+  const DemCorrection c = train(points, all_in("a", points.size()));
+  const DataPoint q = point("q", 0.33, 47.0, 5.5);
+  const CorrectedVelocity earth = corrected_velocity(c, q.scenario, 2e-3);
+  for (const char* planet : {"moon", "mars"}) {
+    Scenario s = q.scenario;
+    s.environment = environment_for_planet(planet);
+    const double k = std::sqrt(s.gravity() / 9.8);
+    s.drive = drive_at(s, s.drive.amplitude_m(), s.drive.frequency_hz() * k);  // same A, same Gamma
+    const CorrectedVelocity there = corrected_velocity(c, s, 2e-3 * k);       // the model scales by k
+    INFO(planet);
+    CHECK(there.v_c_m_s == Approx(k * earth.v_c_m_s).epsilon(1e-9));
+    CHECK(there.standard_deviation_m_s == Approx(k * earth.standard_deviation_m_s).epsilon(1e-9));
+    CHECK(there.state == classify_flow(there.v_c_m_s));
+  }
 }
 
 TEST_CASE("dem correction: read back from its file it gives the same answers", "[calibrate][correction]") {

@@ -1,0 +1,55 @@
+// The similarity law under another gravity (see similarity.hpp).
+#include "core/similarity.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/input_error.hpp"
+
+namespace vibcon {
+
+std::optional<Scenario> similar_scenario_at_gravity(const Scenario& s, double gravity_m_s2) {
+  if (s.trough_modes) return std::nullopt;
+  Scenario e = s;
+  e.environment.planet = "custom";
+  e.environment.gravity_m_s2 = gravity_m_s2;
+  e.drive = drive_at(s, s.drive.amplitude_m(), s.drive.frequency_hz() * std::sqrt(gravity_m_s2 / s.gravity()));
+  return e;
+}
+
+double similar_velocity_factor(const Scenario& s, double gravity_m_s2) { return std::sqrt(gravity_m_s2 / s.gravity()); }
+
+std::optional<SimilarImage> similar_image_for_range(const CalibratedRange& range, const Scenario& s) {
+  const QuantityRange* g = find_range(range, "gravity_m_s2");
+  if (!g || g->lower != g->upper || in_range(*g, s.gravity())) return std::nullopt;
+  auto image = similar_scenario_at_gravity(s, g->lower);
+  if (!image) return std::nullopt;
+  const std::string note = "at gravity_m_s2 = " + format_number(s.gravity()) + " judged as its similar scenario at " +
+                           format_number(g->lower) + ", frequency_hz = " + format_number(image->drive.frequency_hz(), 6);
+  return SimilarImage{std::move(*image), similar_velocity_factor(s, g->lower), note};
+}
+
+std::vector<std::string> outside_range_by_similarity(const CalibratedRange& range, const Scenario& s) {
+  const auto image = similar_image_for_range(range, s);
+  if (!image) return outside_calibrated_range(range, s);
+  // A scaled frequency is given to a few significant digits (28.4603 Hz for 70 Hz on the Moon),
+  // so its image misses a bound by that rounding: judged with a relative slack of 1e-5.
+  CalibratedRange slack = range;
+  for (QuantityRange& q : slack.ranges) {
+    const double pad = 1e-5 * std::max(std::abs(q.lower), std::abs(q.upper));
+    q.lower -= pad;
+    q.upper += pad;
+  }
+  // The lines are the plain range's (its own bounds), for the quantities outside even with slack.
+  const std::vector<std::string> beyond_slack = outside_calibrated_range(slack, image->scenario);
+  std::vector<std::string> outside;
+  for (const std::string& line : outside_calibrated_range(range, image->scenario)) {
+    const std::string name = line.substr(0, line.find(' '));
+    const bool real = std::any_of(beyond_slack.begin(), beyond_slack.end(),
+                                  [&](const std::string& b) { return b.substr(0, b.find(' ')) == name; });
+    if (real) outside.push_back(line + " (" + image->note + ")");
+  }
+  return outside;
+}
+
+}  // namespace vibcon

@@ -1,0 +1,46 @@
+// The similarity law's scenario map: same A and Gamma at the other gravity, velocities by
+// sqrt(g'/g), and a range measured at one gravity judging a scenario at another by its image.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/metrics.hpp"
+#include "core/similarity.hpp"
+
+using Catch::Matchers::WithinRel;
+using namespace vibcon;
+
+TEST_CASE("the similar scenario keeps A and Gamma and scales f by sqrt(g'/g)") {
+  Scenario moon = paper_scenario();
+  moon.environment = environment_for_planet("moon");
+  const auto earth = similar_scenario_at_gravity(moon, 9.8);
+  REQUIRE(earth);
+  CHECK(earth->gravity() == 9.8);
+  CHECK(earth->drive.amplitude_m() == moon.drive.amplitude_m());
+  CHECK_THAT(earth->drive.frequency_hz(), WithinRel(moon.drive.frequency_hz() * std::sqrt(9.8 / 1.62), 1e-12));
+  CHECK_THAT(vibration_strength(*earth), WithinRel(vibration_strength(moon), 1e-12));
+  CHECK_THAT(similar_velocity_factor(moon, 9.8), WithinRel(std::sqrt(9.8 / 1.62), 1e-12));
+  Scenario moded = moon;
+  moded.trough_modes = TroughModes{};
+  CHECK_FALSE(similar_scenario_at_gravity(moded, 9.8));  // the hardware's mode does not scale
+}
+
+TEST_CASE("a range measured on Earth judges a lunar scenario by its similar image") {
+  Scenario earth = paper_scenario();
+  Scenario low = earth, high = earth;
+  low.drive = drive_at(low, 0.2e-3, 30.0);
+  high.drive = drive_at(high, 0.6e-3, 70.0);
+  const CalibratedRange range = calibrated_range_of({low, high});
+  Scenario moon = earth;
+  moon.environment = environment_for_planet("moon");
+  moon.drive = drive_at(moon, 0.4e-3, 40.0 * std::sqrt(1.62 / 9.8));  // the image of 0.4 mm, 40 Hz
+  CHECK(outside_calibrated_range(range, moon).size() >= 1);           // by its own gravity: outside
+  CHECK(outside_range_by_similarity(range, moon).empty());            // by its image: inside
+  REQUIRE(similar_image_for_range(range, moon));
+  CHECK_THAT(similar_image_for_range(range, moon)->scenario.drive.frequency_hz(), WithinRel(40.0, 1e-12));
+  moon.drive = drive_at(moon, 0.4e-3, 40.0);  // the image runs at 98 Hz
+  const auto outside = outside_range_by_similarity(range, moon);
+  REQUIRE_FALSE(outside.empty());
+  CHECK_THAT(outside.front(), Catch::Contains("frequency_hz") && Catch::Contains("similar scenario at 9.8"));
+  CHECK_FALSE(similar_image_for_range(range, earth));  // at the range's own gravity: itself
+}
