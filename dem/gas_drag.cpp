@@ -10,6 +10,8 @@ namespace vibcon::dem {
 
 namespace {
 
+constexpr double sphere_volume_factor = 4.0 / 3.0 * units::pi;  // V = this * r^3
+
 // Columns about this wide: one fin pitch (a smooth floor: 1 mm), so each holds a whole period
 // of the floor and a few hundred grains of a 0.1 mm bed per layer.
 double column_target_m(const Scenario& s) {
@@ -67,40 +69,38 @@ void GasDrag::compute(const Particles& p, double X, double Z, double floor_vz, s
     top_layer = std::max(top_layer, layer);
   }
   const std::size_t cells = static_cast<std::size_t>(top_layer + 1) * columns;
-  if (volume_.size() < cells) {
-    volume_.resize(cells);
+  if (r3_.size() < cells) {
     momentum_.resize(cells);
     r3_.resize(cells);
     r2_.resize(cells);
   }
-  std::fill_n(volume_.begin(), cells, 0.0);
   std::fill_n(momentum_.begin(), cells, 0.0);
   std::fill_n(r3_.begin(), cells, 0.0);
   std::fill_n(r2_.begin(), cells, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    const double r = p.radius[i], v = (4.0 / 3.0) * units::pi * r * r * r;
+    const double r = p.radius[i];
     const int c = cell_of_[i];
-    volume_[c] += v;
-    momentum_[c] += v * (p.vz[i] - floor_vz);
+    momentum_[c] += r * r * r * (p.vz[i] - floor_vz);  // volume-weighted, up to 4/3 pi
     r3_[c] += r * r * r;
     r2_[c] += r * r;
   }
   // Reuse momentum_ as the force per unit particle volume of each cell.
   const double cell_area = column_dx_ * column_dy_;
   for (std::size_t c = 0; c < cells; ++c) {
-    if (volume_[c] <= 0.0) continue;
+    if (r3_[c] <= 0.0) continue;
+    const double solid_volume = sphere_volume_factor * r3_[c];
     const int layer = static_cast<int>(c / columns);
     const double z0 = layer * layer_height_, z1 = z0 + layer_height_;
     const double open_volume = cell_area * layer_height_ * open_fraction(z0, z1);
-    const double phi = std::min(volume_[c] / open_volume, gas_drag_max_solid_fraction);
+    const double phi = std::min(solid_volume / open_volume, gas_drag_max_solid_fraction);
     const double d32 = 2.0 * r3_[c] / r2_[c];
-    const double mean_vz = momentum_[c] / volume_[c];
+    const double mean_vz = momentum_[c] / r3_[c];
     // (mu / k) q per unit bed volume, q = -mean_vz; per unit particle volume divided by phi.
     momentum_[c] = -viscosity_ / permeability_m2(phi, d32) * mean_vz / phi;
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double r = p.radius[i];
-    fz_out[i] = momentum_[cell_of_[i]] * (4.0 / 3.0) * units::pi * r * r * r;
+    fz_out[i] = momentum_[cell_of_[i]] * sphere_volume_factor * r * r * r;
   }
 }
 

@@ -56,8 +56,8 @@ class GasDrag {
   int nx_, ny_;
   bool periodic_x_, periodic_y_;
   double fin_height_;
-  // Per (layer, column): sum of V, of V v_z, of r^3 and r^2; grown, never shrunk.
-  std::vector<double> volume_, momentum_, r3_, r2_;
+  // Per (layer, column): sums of r^3 v_z, r^3 and r^2 (r^3 stands for the volume); grown, never shrunk.
+  std::vector<double> momentum_, r3_, r2_;
   std::vector<int> cell_of_;  // the cell of each particle at the last compute
 };
 
