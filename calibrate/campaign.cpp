@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "calibrate/run_key.hpp"
 #include "core/input_error.hpp"
@@ -36,22 +37,21 @@ std::string cache_key(const CampaignDesign& design, const CampaignPoint& point, 
   return run_key(point.scenario, design.settings, design.run, engine);
 }
 
-DataPoint point_from_result(const CampaignPoint& p, const nlohmann::json& r) {
+DataPoint point_from_result(const CampaignPoint& p, const dem::DemResult& r) {
   DataPoint d;
   d.id = p.id;
   d.source = Source::Dem;
   d.role = p.role;
   d.overrides = p.overrides;
   d.scenario = p.scenario;
-  d.velocity_m_s = units::mm_to_m(r.at("conveying_velocity_mm_s").get<double>());
-  d.velocity_spread_m_s = units::mm_to_m(r.at("conveying_velocity_stddev_mm_s").get<double>());
-  d.periods = r.at("measured_periods").get<int>();
+  d.velocity_m_s = units::mm_to_m(r.conveying_velocity_mm_s);
+  d.velocity_spread_m_s = units::mm_to_m(r.conveying_velocity_stddev_mm_s);
+  d.periods = static_cast<int>(r.measured_periods);
   d.velocity_sigma_m_s = mean_sigma(d.velocity_spread_m_s, d.periods);
   // Too few measured periods leave the state undetermined: the point then observes its
   // velocity alone.
-  if (r.at("flow_state").is_number())
-    d.allowed_states = {static_cast<FlowState>(r.at("flow_state").get<int>())};
-  d.dem_wall_time_s = r.value("wall_time_s", 0.0);  // settling included
+  if (r.flow_state) d.allowed_states = {*r.flow_state};
+  d.dem_wall_time_s = r.wall_time_s;
   return d;
 }
 
@@ -120,9 +120,9 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
     const std::string key = cache_key(design, p, engine);
     const fs::path dir = cache / key;
     RunRecord rec{p.id, key, RunStatus::Ran, 0.0, ""};
-    nlohmann::json result;
+    std::optional<dem::DemResult> result;
     if (fs::exists(dir / dem::result_file)) {
-      result = read_json(dir / dem::result_file);
+      result = dem::read_dem_result(dir);
       rec.status = RunStatus::Cached;
     } else if (fs::exists(dir / failed_file) && !settings.retry_failed) {
       rec.status = RunStatus::PreviouslyFailed;
@@ -135,7 +135,7 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
       rec.message = "running in another process";
     } else if (fs::exists(dir / dem::result_file)) {
       // Finished by another process while this one waited its turn.
-      result = read_json(dir / dem::result_file);
+      result = dem::read_dem_result(dir);
       rec.status = RunStatus::Cached;
     } else {
       fs::remove(dir / failed_file);
@@ -167,7 +167,7 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
     } else if (rec.status == RunStatus::NotRun) {
       not_run.push_back(p.id);
     } else {
-      DataPoint d = point_from_result(p, result);
+      DataPoint d = point_from_result(p, *result);
       rec.wall_time_s = d.dem_wall_time_s;
       out.dataset.points.push_back(std::move(d));
     }

@@ -51,6 +51,6 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
                              const DemEngine& engine);
 
 // A dataset point from a DEM result JSON (v_c, spread over measured periods, state, time).
-DataPoint point_from_result(const CampaignPoint& p, const nlohmann::json& result);
+DataPoint point_from_result(const CampaignPoint& p, const dem::DemResult& result);
 
 }  // namespace vibcon::calibrate

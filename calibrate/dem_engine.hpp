@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scenario.hpp"
+#include "dem/result.hpp"
 #include "dem/run.hpp"
 #include "dem/settings.hpp"
 
@@ -17,7 +18,7 @@ namespace vibcon::calibrate {
 
 // One DEM run into o.output_dir, writing result.json there; injectable so that tests can count
 // and interrupt runs.
-using DemRunner = std::function<nlohmann::json(const Scenario&, const dem::DemSettings&, const dem::RunOptions&)>;
+using DemRunner = std::function<dem::DemResult(const Scenario&, const dem::DemSettings&, const dem::RunOptions&)>;
 
 struct DemEngine {
   std::string name;     // "embedded" or "liggghts"
@@ -31,8 +32,8 @@ struct DemEngine {
   std::function<std::string(const Scenario&, const dem::DemSettings&, std::uint64_t seed)> settled_name;
 };
 
-inline constexpr const char* embedded_engine_name = "embedded";
-inline constexpr const char* liggghts_engine_name = "liggghts";
+using dem::embedded_engine_name;
+using dem::liggghts_engine_name;
 
 // InputError unless name is one of the engines above.
 void check_engine_name(const std::string& name);

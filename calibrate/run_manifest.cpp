@@ -21,16 +21,15 @@ constexpr const char* measured = "measured";
 constexpr const char* failed = "failed";
 constexpr const char* not_run = "not run";
 
-nlohmann::json read_json_file(const fs::path& p) { return nlohmann::json::parse(read_text_file(p.string())); }
 
 void fill_from_cache(ManifestRun& r, const fs::path& dir) {
-  const nlohmann::json result = read_json_file(dir / dem::result_file);
-  r.v_c_mm_s = result.at("conveying_velocity_mm_s").get<double>();
-  r.v_c_stddev_mm_s = result.at("conveying_velocity_stddev_mm_s").get<double>();
-  r.measured_periods = result.at("measured_periods").get<int>();
+  const dem::DemResult result = dem::read_dem_result(dir);
+  r.v_c_mm_s = result.conveying_velocity_mm_s;
+  r.v_c_stddev_mm_s = result.conveying_velocity_stddev_mm_s;
+  r.measured_periods = static_cast<int>(result.measured_periods);
   // An undetermined state (too few periods) is 0 here, outside 1..3, so no manifest holds it.
-  r.flow_state = result.at("flow_state").is_number() ? result.at("flow_state").get<int>() : 0;
-  r.wall_time_s = result.value("wall_time_s", 0.0);
+  r.flow_state = result.flow_state ? state_number(*result.flow_state) : 0;
+  r.wall_time_s = result.wall_time_s;
   const std::string series = read_text_file((dir / dem::timeseries_file).string());
   r.timeseries_bytes = series.size();
   r.timeseries_fnv1a64 = text_hash_hex(series);

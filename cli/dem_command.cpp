@@ -95,34 +95,31 @@ void run(DemOptionsCli& o) {
   const dem::DemSettings& d = o.settings;
 
   validate(o.engine);
-  nlohmann::json r;
+  std::optional<dem::DemResult> result;
   try {
-    r = o.engine.engine == "liggghts" ? run_liggghts_engine(s, d, o.run, o.engine) : dem::run_dem(s, d, o.run);
+    if (o.engine.engine == "liggghts")
+      result = run_liggghts_engine(s, d, o.run, o.engine);
+    else
+      result = dem::run_dem(s, d, o.run);
   } catch (const InputError& e) {
     throw InputError(cli_names(e.what()));
   }
-  if (o.run.quiet || r.is_null()) return;
-  std::printf("vibcon dem: scenario %s, A = %.4g mm, f = %.4g Hz, %d particles, %.4g s vibrated\n",
+  if (o.run.quiet || !result) return;
+  const dem::DemResult& r = *result;
+  std::printf("vibcon dem: scenario %s, A = %.4g mm, f = %.4g Hz, %zu particles, %.4g s vibrated\n",
               s.name.c_str(), units::m_to_mm(s.drive.amplitude_m()), s.drive.frequency_hz(),
-              r["particles_initial"].get<int>(), r["vibrated_time_s"].get<double>());
+              r.particles_initial, r.vibrated_time_s);
   std::printf("  v_c    %+.4f mm/s (period spread %.4f mm/s over %zu periods)\n",
-              r["conveying_velocity_mm_s"].get<double>(),
-              r["conveying_velocity_stddev_mm_s"].get<double>(),
-              r["measured_periods"].get<std::size_t>());
-  if (r["flow_state"].is_number())
-    std::printf("  state  %d (%s)\n", r["flow_state"].get<int>(),
-                r["flow_state_description"].get<std::string>().c_str());
+              r.conveying_velocity_mm_s, r.conveying_velocity_stddev_mm_s, r.measured_periods);
+  const std::string state = measured_state_description(r.flow_state, r.measured_periods);
+  if (r.flow_state)
+    std::printf("  state  %d (%s)\n", state_number(*r.flow_state), state.c_str());
   else
-    std::printf("  state  %s\n", r["flow_state_description"].get<std::string>().c_str());
-  if (r.contains("repose_angle_deg"))
-    std::printf("  heap   angle of repose %.1f deg\n", r["repose_angle_deg"].get<double>());
-  if (r.contains("bond_number") && r["bond_number"].is_number())
-    std::printf("  bond   Bond number %.4g (cohesive pull-off of a mean pair over one grain's weight)\n",
-                r["bond_number"].get<double>());
+    std::printf("  state  %s\n", state.c_str());
+  if (r.repose_angle_deg) std::printf("  heap   angle of repose %.1f deg\n", *r.repose_angle_deg);
+  std::printf("  bond   Bond number %.4g (cohesive pull-off of a mean pair over one grain's weight)\n", r.bond_number);
   std::printf("  run    %llu steps of %.3g s, %.1f s wall, %.3g particle-steps/s\n",
-              static_cast<unsigned long long>(r["steps"].get<std::uint64_t>()),
-              r["time_step_s"].get<double>(), r["wall_time_s"].get<double>(),
-              r["particle_steps_per_s"].get<double>());
+              static_cast<unsigned long long>(r.steps), r.time_step_s, r.wall_time_s, r.particle_steps_per_s);
   std::printf("  output %s/\n", o.run.output_dir.c_str());
 }
 

@@ -1,4 +1,4 @@
-// `vibcon dem --engine liggghts`: case folder, mpirun and reader, behind the same result JSON.
+// `vibcon dem --engine liggghts`: case folder, mpirun and reader, behind the same result type.
 #include "cli/dem_liggghts.hpp"
 
 #include <cstdio>
@@ -26,7 +26,7 @@ void validate(const EngineOptions& e) {
   if (e.ranks < 1 || e.ranks > 4096) throw_bad_field("--np", e.ranks, "must be in [1, 4096]");
 }
 
-nlohmann::json run_liggghts_engine(const Scenario& s, const dem::DemSettings& d, const dem::RunOptions& o,
+std::optional<dem::DemResult> run_liggghts_engine(const Scenario& s, const dem::DemSettings& d, const dem::RunOptions& o,
                                    const EngineOptions& e) {
   namespace lg = dem::liggghts;
   if (e.collect) return lg::read_case(o.output_dir);
@@ -40,7 +40,7 @@ nlohmann::json run_liggghts_engine(const Scenario& s, const dem::DemSettings& d,
     if (!o.quiet)
       std::printf("  run it: cd %s && mpirun -np N liggghts -in %s -log %s\n  then:  vibcon dem --engine liggghts --collect -o %s ...\n",
                   o.output_dir.c_str(), lg::deck_file, lg::log_file, o.output_dir.c_str());
-    return nullptr;
+    return std::nullopt;
   }
   lg::run_case(o.output_dir, e.ranks, tools);
   return lg::read_case(o.output_dir);

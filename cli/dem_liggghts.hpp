@@ -2,9 +2,9 @@
 // or read back a case that ran elsewhere (a cluster).
 #pragma once
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
 
 #include "core/scenario.hpp"
 #include "dem/run.hpp"
@@ -23,9 +23,9 @@ void add_engine_options(CLI::App& cmd, EngineOptions& e);
 // InputError when LIGGGHTS-only options are given to the embedded engine or the engine is unknown.
 void validate(const EngineOptions& e);
 
-// Writes (and with --run runs and reads) the LIGGGHTS case; returns the result JSON, or null
-// when only the case was written.
-nlohmann::json run_liggghts_engine(const Scenario& s, const dem::DemSettings& d, const dem::RunOptions& o,
+// Writes (and with --run runs and reads) the LIGGGHTS case; returns the result, or none when
+// only the case was written.
+std::optional<dem::DemResult> run_liggghts_engine(const Scenario& s, const dem::DemSettings& d, const dem::RunOptions& o,
                                    const EngineOptions& e);
 
 }  // namespace vibcon::cli

@@ -12,6 +12,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "cli/gnuplot.hpp"
@@ -25,6 +26,7 @@
 #include "core/scenario_io.hpp"
 #include "core/text_file.hpp"
 #include "core/toml_reader.hpp"
+#include "core/units.hpp"
 #include "dem/run.hpp"
 #include "dem/settings.hpp"
 #include "optimize/design.hpp"
@@ -157,7 +159,7 @@ std::string convergence_script(const std::string& csv, size_t n_free, int starts
 }
 
 // The embedded DEM at one design: a heap settled on that design's fins, then vibrated.
-nlohmann::json run_dem_check(const Scenario& s, const std::string& dir, const OptimizeOptionsCli& o,
+dem::DemResult run_dem_check(const Scenario& s, const std::string& dir, const OptimizeOptionsCli& o,
                              std::uint64_t seed) {
   dem::RunOptions ro;
   ro.duration_s = o.verify_duration_s;
@@ -271,7 +273,7 @@ void run(const OptimizeOptionsCli& o) {
     plot_note = files.png + ", " + files.svg;
   }
   const double improvement = r.baseline.objective > 0.0 ? r.optimum.objective / r.baseline.objective : 0.0;
-  nlohmann::json dem_optimum, dem_baseline;
+  std::optional<dem::DemResult> dem_optimum, dem_baseline;
   if (o.verify_dem) {
     std::filesystem::create_directories(dem_optimum_dir);
     std::filesystem::create_directories(dem_baseline_dir);
@@ -297,8 +299,8 @@ void run(const OptimizeOptionsCli& o) {
                         {"dem_correction", correction ? nlohmann::json(dem_correction_label(o.dem_correction, *p.model)) : nlohmann::json()},
                         {"optimum_dem_corrected", estimate_json(r.optimum)},
                         {"baseline_dem_corrected", estimate_json(r.baseline)},
-                        {"dem_optimum", dem_optimum},
-                        {"dem_baseline", dem_baseline},
+                        {"dem_optimum", dem_optimum ? dem::to_json(*dem_optimum) : nlohmann::json(nullptr)},
+                        {"dem_baseline", dem_baseline ? dem::to_json(*dem_baseline) : nlohmann::json(nullptr)},
                         {"scenario", scenario_to_json(r.optimum.scenario)},
                         {"provenance", provenance(p.base, ss.seed)}};
     std::cout << j.dump(2) << "\n";
@@ -335,17 +337,14 @@ void run(const OptimizeOptionsCli& o) {
   const std::string range_line = calibrated_range_line(range, r.optimum.scenario, calibration);
   if (!range_line.empty()) std::printf("  range       optimum %s\n", range_line.c_str());
   if (o.verify_dem) {
-    auto line = [&](const char* what, const DesignPoint& d, const nlohmann::json& j) {
-      const std::string state = j.at("flow_state").is_number() ? std::to_string(j.at("flow_state").get<int>())
-                                                                : std::string("undetermined");
-      std::printf("  DEM %-8s v_c = %+.3f +- %.3f mm/s over %d periods (state %s); model v_c = %+.3f mm/s\n",
-                  what, j.at("conveying_velocity_mm_s").get<double>(),
-                  j.at("conveying_velocity_stddev_mm_s").get<double>(),
-                  j.at("measured_periods").get<int>(), state.c_str(),
-                  d.prediction.conveying_velocity_m_s * 1e3);
+    auto line = [&](const char* what, const DesignPoint& d, const dem::DemResult& dem) {
+      const std::string state = dem.flow_state ? std::to_string(state_number(*dem.flow_state)) : std::string("undetermined");
+      std::printf("  DEM %-8s v_c = %+.3f +- %.3f mm/s over %zu periods (state %s); model v_c = %+.3f mm/s\n",
+                  what, dem.conveying_velocity_mm_s, dem.conveying_velocity_stddev_mm_s,
+                  dem.measured_periods, state.c_str(), units::m_to_mm(d.prediction.conveying_velocity_m_s));
     };
-    line("optimum", r.optimum, dem_optimum);
-    line("baseline", r.baseline, dem_baseline);
+    line("optimum", r.optimum, *dem_optimum);
+    line("baseline", r.baseline, *dem_baseline);
   }
   std::printf("  wrote       %s%s%s%s\n", o.history_csv.c_str(), plot_note.empty() ? "" : ", ",
               plot_note.c_str(),

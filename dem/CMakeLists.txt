@@ -5,8 +5,10 @@ add_library(vibcon_dem
   gas_drag.cpp
   preparation.cpp
   probes.cpp
+  result.cpp
   run.cpp
   pair_list.cpp
+  period_stats.cpp
   particles.cpp
   settings.cpp
   settings_table.cpp

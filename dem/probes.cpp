@@ -68,25 +68,7 @@ void Probes::close_period(const DemSystem& sys) {
   next_boundary_ = static_cast<double>(period_index_ + 1) * period_s_;
 }
 
-Probes::Stats Probes::measured() const {
-  Stats s;
-  const std::size_t skip = std::min<std::size_t>(transient_, period_vc_.size());
-  const std::size_t n = period_vc_.size() - skip;
-  if (n == 0) return s;
-  s.periods = n;
-  s.min = s.max = period_vc_[skip];
-  double sum = 0.0;
-  for (std::size_t k = skip; k < period_vc_.size(); ++k) {
-    sum += period_vc_[k];
-    s.min = std::min(s.min, period_vc_[k]);
-    s.max = std::max(s.max, period_vc_[k]);
-  }
-  s.mean = sum / static_cast<double>(n);
-  double var = 0.0;
-  for (std::size_t k = skip; k < period_vc_.size(); ++k) var += (period_vc_[k] - s.mean) * (period_vc_[k] - s.mean);
-  s.stddev = n > 1 ? std::sqrt(var / static_cast<double>(n - 1)) : 0.0;
-  return s;
-}
+PeriodStats Probes::measured() const { return period_stats(period_vc_, transient_); }
 
 Sample Probes::sample(const DemSystem& sys) const {
   const Particles& p = sys.particles();

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "dem/period_stats.hpp"
+
 namespace vibcon::dem {
 
 class DemSystem;
@@ -40,13 +42,9 @@ class Probes {
 
   const std::vector<double>& period_vc() const { return period_vc_; }
   // Statistics over the periods after the transient ones.
-  struct Stats {
-    std::size_t periods = 0;
-    double mean = 0.0, stddev = 0.0, min = 0.0, max = 0.0;
-  };
-  Stats measured() const;
+  PeriodStats measured() const;
   double last_period_vc() const { return period_vc_.empty() ? 0.0 : period_vc_.back(); }
-  double running_vc() const { return measured().mean; }
+  double running_vc() const { return measured().mean_m_s; }
 
   void save(ByteWriter& w) const;
   void load(ByteReader& r);

@@ -132,13 +132,43 @@ double drop_height(const Scenario& s) {
   return s.trough.fins.is_smooth() ? 0.0 : s.trough.fins.height_m();
 }
 
-}  // namespace
+// The result of a finished vibration, as both engines report it (dem/result.hpp).
+DemResult embedded_result(const Scenario& s, const DemSettings& d, const RunOptions& o, const DemSystem& sys,
+                          const Probes& probes, const RunState& state) {
+  DemResult r;
+  r.engine = embedded_engine_name;
+  r.engine_version = vibcon_version();
+  r.measure(probes.period_vc(), d.transient_periods);
+  r.vibration_strength = vibration_strength(s);
+  r.vibrated_time_s = sys.time();
+  // Every particle generated is still here or was counted leaving: in the periodic cell that
+  // is the bed's own count, not the scenario's heap size.
+  r.particles_initial = sys.particles().size() + sys.discharged_count();
+  r.particles_final = sys.particles().size();
+  r.discharged_particles = sys.discharged_count();
+  r.discharged_mass_kg = sys.discharged_mass();
+  r.steps = sys.steps();
+  r.time_step_s = sys.time_step();
+  r.rayleigh_time_step_s = rayleigh_time_step(s);
+  r.wall_time_s = state.wall_time_s;
+  r.particle_steps_per_s = state.wall_time_s > 0 ? static_cast<double>(sys.steps()) *
+                                                       static_cast<double>(sys.particles().size()) / state.wall_time_s
+                                                 : 0.0;
+  r.threads = o.threads;
+  r.bond_number = bond_number(s, d);
+  r.settled_from = state.settled_from;
+  r.settle_time_s = state.settle.time_s;
+  r.settle_kinetic_energy_ratio = state.settle.ke_ratio;
+  if (std::isfinite(state.repose_deg)) r.repose_angle_deg = state.repose_deg;
+  r.dem_settings = settings_to_json(d);
+  r.scenario = scenario_to_json(s);
+  r.provenance = provenance(s, o.seed);
+  r.provenance["engine"] = embedded_engine_name;
+  return r;
+}
 
-nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions& o) {
-  // --- Validate everything before writing anything.
-  validate(s);
-  validate(d, s);
-  validate(o);
+// InputError unless the folder is free for a new run, or holds a checkpoint to resume.
+void check_output_folder(const RunOptions& o) {
   const fs::path dir(o.output_dir);
   const fs::path ckpt_path = dir / checkpoint_file;
   if (!o.resume && (fs::exists(ckpt_path) || fs::exists(dir / result_file)))
@@ -146,72 +176,56 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
                      " already holds a run: resume it or choose another directory");
   if (o.resume && !fs::exists(ckpt_path))
     throw InputError("resume: no checkpoint " + ckpt_path.string() + " to continue from");
+}
 
-  const double dt_planned = d.time_step_s > 0.0 ? d.time_step_s : d.rayleigh_fraction * rayleigh_time_step(s);
-  DemSystem sys(s, d, dt_planned);
-  sys.set_threads(o.threads);
-  const std::string prep_hash = preparation_hash(s, d, o.seed);
-  const std::string vib_hash = vibration_hash(s, d, o, prep_hash);
-  Probes probes(0, s.drive.period_s(), d.transient_periods);
-  RunState state;
-  bool need_settling = false;
-  double hopper_top = 0.0;
-  if (o.resume) {
-    const CheckpointInfo info = load_checkpoint(ckpt_path.string(), sys, "vibrating", vib_hash);
-    probes = Probes(0, s.drive.period_s(), d.transient_periods);
-    state.load(info.run_state, probes);
-  } else if (!o.settled_path.empty()) {
-    const CheckpointInfo info = load_checkpoint(o.settled_path, sys, "settled", prep_hash);
-    ByteReader r(info.run_state);
-    state.settle = r.get<SettleReport>();
-    state.repose_deg = r.get<double>();
-    state.settled_from = o.settled_path;
-  } else {
-    hopper_top = d.periodic ? generate_periodic_bed(sys, o.seed) : generate_hopper(sys, o.seed);
-    need_settling = true;
-  }
-  // The step must resolve the pour (from the hopper top) and the vibration (the drive's speed
-  // plus a fall from a fin tip).
-  checked_time_step(s, d, std::max(hopper_top, drop_height(s)));
+// Pours and settles the generated bed and saves it as the settled state runs share; returns
+// the wall time it took [s].
+double settle_and_save(DemSystem& sys, const DemSettings& d, const RunOptions& o, double hopper_top,
+                       const std::string& prep_hash, RunState& state) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const fs::path dir(o.output_dir);
+  sys.initialise();
+  Progress bar(d.settle_max_time_s, "settling", o.quiet);
+  StepRate progress_detail;
+  state.settle = settle(sys, hopper_top, [&](double t) { bar.update(t, progress_detail(t, sys.steps())); });
+  bar.finish();
+  if (!d.periodic) state.repose_deg = repose_angle_deg(sys);
+  ByteWriter w;
+  w.put(state.settle);
+  w.put(state.repose_deg);
+  save_checkpoint((dir / settled_file).string(), sys, "settled", prep_hash, w.bytes());
+  state.settled_from = (dir / settled_file).string();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+}
 
-  fs::create_directories(dir);
-  remove_stale_partial_files(dir);  // a run killed mid-write left them; this run writes its own
-  if (o.vtk_interval_s > 0.0) fs::create_directories(dir / "vtk");
-  omp_set_num_threads(o.threads);
-  auto wall_start = std::chrono::steady_clock::now();
-  double settle_wall_s = -1.0;  // < 0: this run did not settle its bed
+// Switches the drive on at t = 0 and starts the probes on the settled bed.
+void start_vibration(DemSystem& sys, const Scenario& s, const DemSettings& d, Probes& probes, RunState& state) {
+  sys.set_drive_active(true);
+  sys.restart_clock();
+  sys.set_ceiling(std::max(sys.ceiling(), vibration_ceiling(sys)));
+  probes = Probes(static_cast<std::size_t>(s.bed.particle_count) > sys.particles().size()
+                      ? static_cast<std::size_t>(s.bed.particle_count)
+                      : sys.particles().size(),
+                  s.drive.period_s(), d.transient_periods);
+  probes.start(sys);
+  state.rows.push_back(probes.sample(sys));
+}
 
-  // --- Preparation: pour and settle, save the settled state.
-  if (need_settling) {
-    sys.initialise();
-    Progress bar(d.settle_max_time_s, "settling", o.quiet);
-    StepRate progress_detail;
-    state.settle = settle(sys, hopper_top, [&](double t) { bar.update(t, progress_detail(t, sys.steps())); });
-    bar.finish();
-    if (!d.periodic) state.repose_deg = repose_angle_deg(sys);
-    ByteWriter w;
-    w.put(state.settle);
-    w.put(state.repose_deg);
-    save_checkpoint((dir / settled_file).string(), sys, "settled", prep_hash, w.bytes());
-    state.settled_from = (dir / settled_file).string();
-    settle_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  }
-  // wall_time_s is the vibration's alone, so that particle-steps/s is its rate whether or not
-  // the run settled its own bed first.
-  wall_start = std::chrono::steady_clock::now();
+void write_vtk_snapshots(const fs::path& dir, const DemSystem& sys, std::uint64_t index) {
+  write_particles_vtk(dir / "vtk" / vtk_name("particles", index), sys);
+  write_contacts_vtk(dir / "vtk" / vtk_name("contacts", index), sys);
+  write_trough_vtk(dir / "vtk" / vtk_name("trough", index), sys);
+}
 
-  // --- Vibration.
-  if (!o.resume) {
-    sys.set_drive_active(true);
-    sys.restart_clock();
-    sys.set_ceiling(std::max(sys.ceiling(), vibration_ceiling(sys)));
-    probes = Probes(static_cast<std::size_t>(s.bed.particle_count) > sys.particles().size()
-                        ? static_cast<std::size_t>(s.bed.particle_count)
-                        : sys.particles().size(),
-                    s.drive.period_s(), d.transient_periods);
-    probes.start(sys);
-    state.rows.push_back(probes.sample(sys));
-  }
+// The vibration to the end of the duration, with time series, snapshots and checkpoints;
+// state.wall_time_s counts the vibration alone, so that particle-steps/s is its rate whether
+// or not the run settled its own bed first.
+void vibrate(DemSystem& sys, const Scenario& s, const DemSettings& d, const RunOptions& o,
+             const std::string& vib_hash, Probes& probes, RunState& state) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const fs::path dir(o.output_dir);
+  const fs::path ckpt_path = dir / checkpoint_file;
+  if (!o.resume) start_vibration(sys, s, d, probes, state);
   const double dt = sys.time_step();
   const std::uint64_t total = std::llround(o.duration_s / dt);
   const std::uint64_t n_out = steps_for(o.output_interval_s, dt);
@@ -221,11 +235,7 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
   auto elapsed_wall = [&] {
     return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
-  if (n_vtk && sys.steps() == 0) {
-    write_particles_vtk(dir / "vtk" / vtk_name("particles", 0), sys);
-    write_contacts_vtk(dir / "vtk" / vtk_name("contacts", 0), sys);
-    write_trough_vtk(dir / "vtk" / vtk_name("trough", 0), sys);
-  }
+  if (n_vtk && sys.steps() == 0) write_vtk_snapshots(dir, sys, 0);
   Progress bar(total * dt, "vibrating", o.quiet);
   StepRate progress_detail;
   double last_good_checkpoint = -1.0;
@@ -235,11 +245,7 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
       probes.after_step(sys);
       const std::uint64_t k = sys.steps();
       if (k % n_out == 0) state.rows.push_back(probes.sample(sys));
-      if (n_vtk && k % n_vtk == 0) {
-        write_particles_vtk(dir / "vtk" / vtk_name("particles", k / n_vtk), sys);
-        write_contacts_vtk(dir / "vtk" / vtk_name("contacts", k / n_vtk), sys);
-        write_trough_vtk(dir / "vtk" / vtk_name("trough", k / n_vtk), sys);
-      }
+      if (n_vtk && k % n_vtk == 0) write_vtk_snapshots(dir, sys, k / n_vtk);
       if (n_ckpt && k % n_ckpt == 0) {
         state.wall_time_s = elapsed_wall();
         save_checkpoint(ckpt_path.string(), sys, "vibrating", vib_hash, state.save(probes));
@@ -261,52 +267,55 @@ nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions
   state.wall_time_s = elapsed_wall();
   if (n_ckpt) save_checkpoint(ckpt_path.string(), sys, "vibrating", vib_hash, state.save(probes));
   write_timeseries_csv(dir / timeseries_file, state.rows);
+}
 
-  // --- Result.
-  const Probes::Stats st = probes.measured();
-  const std::optional<FlowState> flow = measured_flow_state(st.mean, st.periods);
-  nlohmann::json per_period = nlohmann::json::array();
-  for (double v : probes.period_vc()) per_period.push_back(v * 1e3);
-  const double steps_done = static_cast<double>(sys.steps());
-  nlohmann::json result = {
-      {"conveying_velocity_mm_s", st.mean * 1e3},
-      {"conveying_velocity_stddev_mm_s", st.stddev * 1e3},
-      {"conveying_velocity_min_mm_s", st.min * 1e3},
-      {"conveying_velocity_max_mm_s", st.max * 1e3},
-      {"measured_periods", st.periods},
-      {"transient_periods_skipped", std::min<std::size_t>(d.transient_periods, probes.period_vc().size())},
-      {"period_conveying_velocity_mm_s", per_period},
-      {"flow_state", flow ? nlohmann::json(state_number(*flow)) : nlohmann::json(nullptr)},
-      {"flow_state_description", measured_state_description(flow, st.periods)},
-      {"vibration_strength", vibration_strength(s)},
-      {"vibrated_time_s", sys.time()},
-      // Every particle generated is still here or was counted leaving: in the periodic cell
-      // that is the bed's own count, not the scenario's heap size.
-      {"particles_initial", sys.particles().size() + sys.discharged_count()},
-      {"particles_final", sys.particles().size()},
-      {"discharged_particles", sys.discharged_count()},
-      {"discharged_mass_kg", sys.discharged_mass()},
-      {"steps", sys.steps()},
-      {"time_step_s", dt},
-      {"rayleigh_time_step_s", rayleigh_time_step(s)},
-      {"wall_time_s", state.wall_time_s},
-      {"particle_steps_per_s", state.wall_time_s > 0 ? steps_done * static_cast<double>(sys.particles().size()) /
-                                                           state.wall_time_s
-                                                     : 0.0},
-      {"threads", o.threads},
-      {"bond_number", bond_number(s, d)},
-      {"settled_from", state.settled_from},
-      {"settle_time_s", state.settle.time_s},
-      {"settle_kinetic_energy_ratio", state.settle.ke_ratio},
-      {"dem_settings", settings_to_json(d)},
-      {"scenario", scenario_to_json(s)},
-      {"provenance", provenance(s, o.seed)},
-  };
-  result["provenance"]["engine"] = "embedded";  // LIGGGHTS' results say "liggghts" (dem/liggghts/reader.cpp)
-  if (std::isfinite(state.repose_deg)) result["repose_angle_deg"] = state.repose_deg;
-  if (settle_wall_s >= 0.0) result["settle_wall_time_s"] = settle_wall_s;
-  write_file_atomically(dir / result_file, result.dump(2) + "\n");
-  return result;
+}  // namespace
+
+DemResult run_dem(const Scenario& s, const DemSettings& d, const RunOptions& o) {
+  // Validate everything before writing anything.
+  validate(s);
+  validate(d, s);
+  validate(o);
+  check_output_folder(o);
+  const fs::path dir(o.output_dir);
+
+  const double dt_planned = d.time_step_s > 0.0 ? d.time_step_s : d.rayleigh_fraction * rayleigh_time_step(s);
+  DemSystem sys(s, d, dt_planned);
+  sys.set_threads(o.threads);
+  const std::string prep_hash = preparation_hash(s, d, o.seed);
+  const std::string vib_hash = vibration_hash(s, d, o, prep_hash);
+  Probes probes(0, s.drive.period_s(), d.transient_periods);
+  RunState state;
+  bool need_settling = false;
+  double hopper_top = 0.0;
+  if (o.resume) {
+    const CheckpointInfo info = load_checkpoint((dir / checkpoint_file).string(), sys, "vibrating", vib_hash);
+    state.load(info.run_state, probes);
+  } else if (!o.settled_path.empty()) {
+    const CheckpointInfo info = load_checkpoint(o.settled_path, sys, "settled", prep_hash);
+    ByteReader r(info.run_state);
+    state.settle = r.get<SettleReport>();
+    state.repose_deg = r.get<double>();
+    state.settled_from = o.settled_path;
+  } else {
+    hopper_top = d.periodic ? generate_periodic_bed(sys, o.seed) : generate_hopper(sys, o.seed);
+    need_settling = true;
+  }
+  // The step must resolve the pour (from the hopper top) and the vibration (the drive's speed
+  // plus a fall from a fin tip).
+  checked_time_step(s, d, std::max(hopper_top, drop_height(s)));
+
+  fs::create_directories(dir);
+  remove_stale_partial_files(dir);  // a run killed mid-write left them; this run writes its own
+  if (o.vtk_interval_s > 0.0) fs::create_directories(dir / "vtk");
+  omp_set_num_threads(o.threads);
+  const double settle_wall_s = need_settling ? settle_and_save(sys, d, o, hopper_top, prep_hash, state) : -1.0;
+  vibrate(sys, s, d, o, vib_hash, probes, state);
+
+  DemResult r = embedded_result(s, d, o, sys, probes, state);
+  if (settle_wall_s >= 0.0) r.settle_wall_time_s = settle_wall_s;
+  write_dem_result(dir, r);
+  return r;
 }
 
 }  // namespace vibcon::dem

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scenario.hpp"
+#include "dem/result.hpp"
 #include "dem/settings.hpp"
 
 namespace vibcon::dem {
@@ -28,10 +29,10 @@ struct RunOptions {
 
 void validate(const RunOptions& o);
 
-// Runs and returns the result JSON (also written to output_dir/result.json).
+// Runs and returns the result (also written to output_dir/result.json).
 // InputError for bad input (nothing written); BlowUp or std::runtime_error if the run fails
 // (the last good checkpoint is kept).
-nlohmann::json run_dem(const Scenario& s, const DemSettings& d, const RunOptions& o);
+DemResult run_dem(const Scenario& s, const DemSettings& d, const RunOptions& o);
 
 // The hash a settled state is saved under: everything but the drive and the measurement
 // window (the drive is off while the bed settles, so one heap serves every A and f).
@@ -41,6 +42,5 @@ std::string preparation_hash(const Scenario& s, const DemSettings& d, std::uint6
 inline constexpr const char* settled_file = "settled.bin";
 inline constexpr const char* checkpoint_file = "checkpoint.bin";
 inline constexpr const char* timeseries_file = "timeseries.csv";
-inline constexpr const char* result_file = "result.json";
 
 }  // namespace vibcon::dem

@@ -12,7 +12,7 @@ namespace vibcon::dem::liggghts {
 
 namespace fs = std::filesystem;
 
-nlohmann::json run_in_folder(const Scenario& s, const DemSettings& d, const RunOptions& o, int ranks,
+DemResult run_in_folder(const Scenario& s, const DemSettings& d, const RunOptions& o, int ranks,
                              const Toolchain& tools) {
   const fs::path dir(o.output_dir);
   if (fs::exists(dir / result_file))
@@ -24,10 +24,10 @@ nlohmann::json run_in_folder(const Scenario& s, const DemSettings& d, const RunO
   fs::create_directories(dir);
   write_case(s, d, in_case);
   run_case(in_case.output_dir, ranks, tools);
-  const nlohmann::json r = read_case(in_case.output_dir);
+  const DemResult r = read_case(in_case.output_dir);
   // The result last: its presence is what marks the run as finished.
   write_file_atomically(dir / timeseries_file, read_text_file((fs::path(in_case.output_dir) / timeseries_file).string()));
-  write_file_atomically(dir / result_file, r.dump(2) + "\n");
+  write_dem_result(dir, r);
   return r;
 }
 

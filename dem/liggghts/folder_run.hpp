@@ -2,7 +2,7 @@
 // the case folder is <dir>/liggghts, and <dir> gets the result.json and timeseries.csv the
 // embedded engine would write there. A settled heap of the run is <dir>/liggghts/settled.
 #pragma once
-#include <nlohmann/json.hpp>
+#include "dem/result.hpp"
 
 #include "core/scenario.hpp"
 #include "dem/liggghts/runner.hpp"
@@ -18,7 +18,7 @@ inline constexpr const char* folder_case = "liggghts";
 // left there by an interrupted or failed run is removed and the run starts over.
 // InputError for bad input or a folder that already holds a result; std::runtime_error when
 // LIGGGHTS fails (with the end of its output) or its output is incomplete.
-nlohmann::json run_in_folder(const Scenario& s, const DemSettings& d, const RunOptions& o, int ranks,
+DemResult run_in_folder(const Scenario& s, const DemSettings& d, const RunOptions& o, int ranks,
                              const Toolchain& tools);
 
 }  // namespace vibcon::dem::liggghts

@@ -18,6 +18,8 @@
 #include "dem/liggghts/case.hpp"
 #include "dem/liggghts/deck.hpp"
 #include "dem/probes.hpp"
+#include "dem/period_stats.hpp"
+#include "dem/result.hpp"
 #include "dem/run.hpp"
 #include "dem/time_step.hpp"
 
@@ -123,26 +125,6 @@ std::vector<std::pair<std::int64_t, fs::path>> dump_files(const fs::path& dir) {
   return files;
 }
 
-struct PeriodStats {
-  std::size_t periods = 0;
-  double mean = 0.0, stddev = 0.0, min = 0.0, max = 0.0;
-};
-
-// The embedded engine's rule (dem/probes.cpp): skip the transient periods, sample stddev.
-PeriodStats period_stats(const std::vector<double>& vc, int transient) {
-  PeriodStats st;
-  const std::size_t skip = std::min<std::size_t>(transient, vc.size());
-  st.periods = vc.size() - skip;
-  if (st.periods == 0) return st;
-  st.min = *std::min_element(vc.begin() + skip, vc.end());
-  st.max = *std::max_element(vc.begin() + skip, vc.end());
-  st.mean = std::accumulate(vc.begin() + skip, vc.end(), 0.0) / static_cast<double>(st.periods);
-  double var = 0.0;
-  for (std::size_t k = skip; k < vc.size(); ++k) var += (vc[k] - st.mean) * (vc[k] - st.mean);
-  st.stddev = st.periods > 1 ? std::sqrt(var / static_cast<double>(st.periods - 1)) : 0.0;
-  return st;
-}
-
 // One time-series row of a frame, as dem/probes.cpp defines the columns. LIGGGHTS' force
 // includes gravity; the embedded engine's F_px does not, so m g_x is taken off.
 Sample sample_of(const Frame& f, double t, const Scenario& s, double discharged_mass, double last_vc,
@@ -178,35 +160,58 @@ Sample sample_of(const Frame& f, double t, const Scenario& s, double discharged_
   return row;
 }
 
-}  // namespace
+// The case file and scenario a vibcon case folder holds.
+struct CaseInputs {
+  nlohmann::json c;
+  CasePlan plan;
+  Scenario scenario;
+  nlohmann::json settings;
+};
 
-nlohmann::json read_case(const fs::path& dir) {
+CaseInputs read_case_inputs(const fs::path& dir) {
   if (!fs::exists(dir / case_file))
     throw std::runtime_error("LIGGGHTS case " + dir.string() + ": no " + case_file + " (not a vibcon case folder)");
-  nlohmann::json c;
+  CaseInputs in;
   try {
-    c = nlohmann::json::parse(read_text_file((dir / case_file).string()));
+    in.c = nlohmann::json::parse(read_text_file((dir / case_file).string()));
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error((dir / case_file).string() + ": malformed JSON: " + e.what());
   }
-  const CasePlan p = plan_from_json(c.value("plan", nlohmann::json::object()));
-  const Scenario s = read_scenario_file((dir / scenario_file).string());
-  const nlohmann::json settings = c.value("dem_settings", nlohmann::json::object());
-  const int transient = settings.value("transient_periods", 2);
+  in.plan = plan_from_json(in.c.value("plan", nlohmann::json::object()));
+  in.scenario = read_scenario_file((dir / scenario_file).string());
+  in.settings = in.c.value("dem_settings", nlohmann::json::object());
+  return in;
+}
 
-  const LogFacts log = read_log(dir / log_file);
+// std::runtime_error unless the log shows a settled bed and the whole vibration run.
+void check_log_complete(const LogFacts& log, const CaseInputs& in, const fs::path& dir) {
   if (log.unsettled) {
     // The embedded engine's words (dem/preparation.cpp), so a campaign reads the same either way.
     std::ostringstream msg;
-    msg << "the bed did not settle within " << settings.value("settle_max_time_s", 0.0)
+    msg << "the bed did not settle within " << in.settings.value("settle_max_time_s", 0.0)
         << " s: mean kinetic energy per particle is " << log.settle_ke_ratio << " m g d, the threshold "
-        << settings.value("settle_ke_ratio", 0.0) << " (raise --settle-max-time-s or --settle-ke-ratio)";
+        << in.settings.value("settle_ke_ratio", 0.0) << " (raise --settle-max-time-s or --settle-ke-ratio)";
     throw std::runtime_error(msg.str());
   }
+  const CasePlan& p = in.plan;
   if (log.loop_steps != p.vibration_steps)
     throw std::runtime_error("LIGGGHTS log " + (dir / log_file).string() + ": the vibration run did not complete (" +
                              (log.loop_steps < 0 ? std::string("no finished run") : "last run " + std::to_string(log.loop_steps) + " steps") +
                              ", the deck asks for " + std::to_string(p.vibration_steps) + ")");
+}
+
+// What the dumps give: the time series, the per-period v_c and what left the trough.
+struct DumpMeasurement {
+  std::vector<Sample> rows;
+  std::vector<double> period_vc;
+  std::size_t particles_final = 0, discharged = 0;
+  double discharged_mass = 0.0;
+};
+
+DumpMeasurement measure_dumps(const CaseInputs& in, const fs::path& dir) {
+  const CasePlan& p = in.plan;
+  const Scenario& s = in.scenario;
+  const int transient = in.settings.value("transient_periods", 2);
   const auto files = dump_files(dir / dump_folder);
   const std::int64_t expected = p.vibration_steps / p.steps_per_sample + 1;
   if (static_cast<std::int64_t>(files.size()) != expected || files.front().first != 0 ||
@@ -218,10 +223,7 @@ nlohmann::json read_case(const fs::path& dir) {
   const double dt = p.time_step_s;
   std::unordered_map<std::int64_t, double> start_x;  // x of each id at the period start
   double start_t = 0.0, initial_mass = 0.0;
-  std::vector<double> period_vc;
-  std::vector<Sample> rows;
-  std::size_t particles_final = 0, discharged = 0;
-  double discharged_mass = 0.0;
+  DumpMeasurement m;
   for (const auto& [step, path] : files) {
     const Frame f = read_dump(path);
     if (f.step != step) malformed(path, 2, "time step " + std::to_string(f.step) + " differs from the file name");
@@ -235,8 +237,8 @@ nlohmann::json read_case(const fs::path& dir) {
                                  "particles lost while settling); raise --hopper-radius-mm or --hopper-height-mm");
       initial_mass = mass;
     }
-    discharged = static_cast<std::size_t>(p.particles) - f.rows.size();
-    discharged_mass = initial_mass - mass;
+    m.discharged = static_cast<std::size_t>(p.particles) - f.rows.size();
+    m.discharged_mass = initial_mass - mass;
     if (step == 0 || step % p.steps_per_period == 0) {
       if (step > 0) {
         double sum = 0.0;
@@ -248,79 +250,79 @@ nlohmann::json read_case(const fs::path& dir) {
           ++n;
         }
         const double mean_dx = n ? sum / static_cast<double>(n) : 0.0;
-        period_vc.push_back((mean_dx - (s.drive.x(t) - s.drive.x(start_t))) / (t - start_t));
+        m.period_vc.push_back((mean_dx - (s.drive.x(t) - s.drive.x(start_t))) / (t - start_t));
       }
       start_x.clear();
       for (const DumpRow& r : f.rows) start_x[r.id] = r.x;
       start_t = t;
     }
-    const PeriodStats st = period_stats(period_vc, transient);
-    rows.push_back(sample_of(f, t, s, discharged_mass, period_vc.empty() ? 0.0 : period_vc.back(), st.mean));
-    particles_final = f.rows.size();
+    const PeriodStats st = period_stats(m.period_vc, transient);
+    m.rows.push_back(sample_of(f, t, s, m.discharged_mass, m.period_vc.empty() ? 0.0 : m.period_vc.back(), st.mean_m_s));
+    m.particles_final = f.rows.size();
   }
-  write_timeseries_csv(dir / timeseries_file, rows);
+  return m;
+}
 
-  const PeriodStats st = period_stats(period_vc, transient);
-  const std::optional<FlowState> flow = measured_flow_state(st.mean, st.periods);
-  nlohmann::json per_period = nlohmann::json::array();
-  for (double v : period_vc) per_period.push_back(v * 1e3);
-  const double steps = static_cast<double>(p.vibration_steps);
-  // A case that started from a settled state did not settle: its settling is that state's.
-  const nlohmann::json from = c.value("settled_from", nlohmann::json());
+// The settling this case's bed had: its own, or that of the settled state it started from
+// (which then also gets its settled/heap.json when the case settled here).
+void record_settling(const CaseInputs& in, const LogFacts& log, const fs::path& dir, DemResult& r) {
+  const nlohmann::json from = in.c.value("settled_from", nlohmann::json());
   const bool settled_here = from.is_null();
-  const double settle_time = settled_here ? log.settle_time_s : from.at("settle_time_s").get<double>();
-  const double settle_ratio = settled_here ? log.settle_ke_ratio : from.at("settle_ke_ratio").get<double>();
+  r.settle_time_s = settled_here ? log.settle_time_s : from.at("settle_time_s").get<double>();
+  r.settle_kinetic_energy_ratio = settled_here ? log.settle_ke_ratio : from.at("settle_ke_ratio").get<double>();
   const fs::path own_settled = dir / settled_folder;
   if (settled_here && fs::exists(own_settled / settled_restart_file))
     write_file_atomically(own_settled / settled_info_file,
-                          nlohmann::json{{"preparation_hash", c.value("preparation_hash", "")},
-                                         {"settle_time_s", settle_time},
-                                         {"settle_ke_ratio", settle_ratio},
-                                         {"particles", p.particles},
+                          nlohmann::json{{"preparation_hash", in.c.value("preparation_hash", "")},
+                                         {"settle_time_s", r.settle_time_s},
+                                         {"settle_ke_ratio", r.settle_kinetic_energy_ratio},
+                                         {"particles", in.plan.particles},
                                          {"liggghts_version", log.version},
                                          {"created_utc", utc_timestamp()}}
                                   .dump(2) + "\n");
-  nlohmann::json prov = provenance(s, c.value("seed", std::uint64_t{1}));
-  prov["engine"] = "liggghts";
-  prov["engine_version"] = log.version;
-  nlohmann::json result = {
-      {"engine", "liggghts"},
-      {"engine_version", log.version},
-      {"conveying_velocity_mm_s", st.mean * 1e3},
-      {"conveying_velocity_stddev_mm_s", st.stddev * 1e3},
-      {"conveying_velocity_min_mm_s", st.min * 1e3},
-      {"conveying_velocity_max_mm_s", st.max * 1e3},
-      {"measured_periods", st.periods},
-      {"transient_periods_skipped", std::min<std::size_t>(transient, period_vc.size())},
-      {"period_conveying_velocity_mm_s", per_period},
-      {"flow_state", flow ? nlohmann::json(state_number(*flow)) : nlohmann::json(nullptr)},
-      {"flow_state_description", measured_state_description(flow, st.periods)},
-      {"vibration_strength", vibration_strength(s)},
-      {"vibrated_time_s", steps * dt},
-      {"particles_initial", p.particles},
-      {"particles_final", particles_final},
-      {"discharged_particles", discharged},
-      {"discharged_mass_kg", discharged_mass},
-      {"steps", p.vibration_steps},
-      {"time_step_s", dt},
-      {"rayleigh_time_step_s", rayleigh_time_step(s)},
-      {"wall_time_s", log.loop_time_s},
-      {"particle_steps_per_s", log.loop_time_s > 0 ? steps * static_cast<double>(particles_final) / log.loop_time_s : 0.0},
-      {"threads", log.ranks},
-      {"mpi_ranks", log.ranks},
-      {"bond_number", bond_number(s, settings_from_json(settings))},
-      {"memory_per_rank_mb", log.memory_per_rank_mb},
-      {"settled_from", settled_here ? own_settled.string() : from.at("path").get<std::string>()},
-      {"settled_here", settled_here},
-      {"settle_time_s", settle_time},
-      {"settle_kinetic_energy_ratio", settle_ratio},
-      {"dem_settings", settings},
-      {"liggghts_plan", c["plan"]},
-      {"scenario", scenario_to_json(s)},
-      {"provenance", prov},
-  };
-  write_file_atomically(dir / result_file, result.dump(2) + "\n");
-  return result;
+  r.settled_from = settled_here ? own_settled.string() : from.at("path").get<std::string>();
+  r.liggghts->settled_here = settled_here;
+}
+
+}  // namespace
+
+DemResult read_case(const fs::path& dir) {
+  const CaseInputs in = read_case_inputs(dir);
+  const LogFacts log = read_log(dir / log_file);
+  check_log_complete(log, in, dir);
+  DumpMeasurement m = measure_dumps(in, dir);
+  write_timeseries_csv(dir / timeseries_file, m.rows);
+
+  const Scenario& s = in.scenario;
+  const CasePlan& p = in.plan;
+  const double steps = static_cast<double>(p.vibration_steps);
+  DemResult r;
+  r.engine = liggghts_engine_name;
+  r.engine_version = log.version;
+  r.measure(m.period_vc, in.settings.value("transient_periods", 2));
+  r.vibration_strength = vibration_strength(s);
+  r.vibrated_time_s = steps * p.time_step_s;
+  r.particles_initial = static_cast<std::size_t>(p.particles);
+  r.particles_final = m.particles_final;
+  r.discharged_particles = m.discharged;
+  r.discharged_mass_kg = m.discharged_mass;
+  r.steps = static_cast<std::uint64_t>(p.vibration_steps);
+  r.time_step_s = p.time_step_s;
+  r.rayleigh_time_step_s = rayleigh_time_step(s);
+  r.wall_time_s = log.loop_time_s;
+  r.particle_steps_per_s =
+      log.loop_time_s > 0 ? steps * static_cast<double>(m.particles_final) / log.loop_time_s : 0.0;
+  r.threads = log.ranks;
+  r.bond_number = bond_number(s, settings_from_json(in.settings));
+  r.liggghts = LiggghtsRunFacts{log.ranks, log.memory_per_rank_mb, false, in.c.value("plan", nlohmann::json::object())};
+  record_settling(in, log, dir, r);
+  r.dem_settings = in.settings;
+  r.scenario = scenario_to_json(s);
+  r.provenance = provenance(s, in.c.value("seed", std::uint64_t{1}));
+  r.provenance["engine"] = liggghts_engine_name;
+  r.provenance["engine_version"] = log.version;
+  write_dem_result(dir, r);
+  return r;
 }
 
 }  // namespace vibcon::dem::liggghts

@@ -1,13 +1,13 @@
 // Reading a LIGGGHTS case back into the embedded engine's outputs: the time series with the
-// same columns (dem/probes.hpp) and the result JSON with the same keys (dem/run.hpp), so that
-// whatever reads one engine's results reads the other's.
+// same columns (dem/probes.hpp) and the same result type (dem/result.hpp), so that whatever
+// reads one engine's results reads the other's.
 #pragma once
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include "dem/result.hpp"
 
 namespace vibcon::dem::liggghts {
 
@@ -43,6 +43,6 @@ std::string version_from_banner(const std::string& text);
 // the case settled its own heap, settled/heap.json, which makes settled/ a settled state other
 // drives can start from), and returns the result. std::runtime_error when the output is
 // missing, incomplete or malformed.
-nlohmann::json read_case(const std::filesystem::path& case_dir);
+DemResult read_case(const std::filesystem::path& case_dir);
 
 }  // namespace vibcon::dem::liggghts

@@ -19,6 +19,7 @@
 #include "calibrate/campaign.hpp"
 #include "calibrate/campaign_shard.hpp"
 #include "calibrate_test_support.hpp"
+#include "fake_dem_result.hpp"
 #include "core/input_error.hpp"
 #include "core/provenance.hpp"
 #include "core/text_file.hpp"
@@ -61,7 +62,7 @@ struct FakeDem {
   bool settled_is_folder = false;
   std::vector<std::string> settled_paths;  // RunOptions::settled_path of each call
 
-  nlohmann::json operator()(const Scenario& s, const dem::DemSettings&, const dem::RunOptions& o) {
+  dem::DemResult operator()(const Scenario& s, const dem::DemSettings&, const dem::RunOptions& o) {
     ++total;
     calls[o.output_dir]++;
     if (o.resume) resumed.insert(o.output_dir);
@@ -83,12 +84,8 @@ struct FakeDem {
     const double a_mm = s.drive.amplitude_m() * 1e3;
     if (!blow_up_amplitude_mm.empty() && std::abs(a_mm - std::stod(blow_up_amplitude_mm)) < 1e-9)
       throw dem::BlowUp("particle 7 overlaps by 0.5 radius");
-    nlohmann::json r = {{"conveying_velocity_mm_s", 10.0 * a_mm},
-                        {"conveying_velocity_stddev_mm_s", 0.1},
-                        {"measured_periods", 4},
-                        {"flow_state", 3},
-                        {"wall_time_s", 12.0}};
-    write_file_atomically(fs::path(o.output_dir) / dem::result_file, r.dump());
+    const dem::DemResult r = testing::fake_dem_result(10.0 * a_mm);
+    dem::write_dem_result(o.output_dir, r);
     return r;
   }
 };

@@ -12,6 +12,7 @@
 #include "calibrate_test_support.hpp"
 #include "calibrate/run_key.hpp"
 #include "calibrate/run_manifest.hpp"
+#include "fake_dem_result.hpp"
 #include "core/input_error.hpp"
 #include "core/scenario_io.hpp"
 #include "core/text_file.hpp"
@@ -41,11 +42,10 @@ DemEngine fake_engine() {
   return embedded_engine([](const Scenario& s, const dem::DemSettings&, const dem::RunOptions& o) {
     fs::create_directories(o.output_dir);
     const double a_mm = s.drive.amplitude_m() * 1e3;
-    nlohmann::json r = {{"conveying_velocity_mm_s", 10.0 * a_mm}, {"conveying_velocity_stddev_mm_s", 0.1},
-                        {"measured_periods", 4}, {"flow_state", 3}, {"wall_time_s", 12.0}};
+    const dem::DemResult r = testing::fake_dem_result(10.0 * a_mm);
     write_file_atomically(fs::path(o.output_dir) / dem::timeseries_file,
                           "t_s,v_p_m_s\n0," + std::to_string(a_mm) + "\n");
-    write_file_atomically(fs::path(o.output_dir) / dem::result_file, r.dump());
+    dem::write_dem_result(o.output_dir, r);
     return r;
   });
 }

@@ -7,6 +7,7 @@ vibcon_add_test_suite(dem_tests
   conservation_test.cpp
   heap_slice_test.cpp
   incline_test.cpp
+  result_test.cpp
   run_test.cpp
   walls_test.cpp
   output_test.cpp

@@ -78,7 +78,11 @@ TEST_CASE("a tiny LIGGGHTS case runs and reads back with the deck's particle cou
   CHECK_THROWS_AS(lg::write_case(s, d, o), InputError);
 
   lg::run_case(o.output_dir, 2, lg::find_toolchain());
-  const nlohmann::json r = lg::read_case(o.output_dir);
+  const DemResult typed = lg::read_case(o.output_dir);
+  // What the reader gives is what the file holds: the result read back is the same result.
+  const nlohmann::json r = to_json(read_dem_result(o.output_dir));
+  CHECK(r == to_json(typed));
+  CHECK(r["engine"] == "liggghts");
   CHECK(r["particles_initial"].get<int>() == 300);
   CHECK(r["particles_final"].get<int>() == 300);
   CHECK(r["steps"].get<std::int64_t>() == p.vibration_steps);
@@ -112,7 +116,7 @@ TEST_CASE("a tiny LIGGGHTS case runs and reads back with the deck's particle cou
   again.settled_path = (fs::path(o.output_dir) / lg::settled_folder).string();
   lg::write_case(s, d, again);
   lg::run_case(again.output_dir, 2, lg::find_toolchain());
-  const nlohmann::json r2 = lg::read_case(again.output_dir);
+  const nlohmann::json r2 = to_json(lg::read_case(again.output_dir));
   CHECK_FALSE(r2["settled_here"].get<bool>());
   CHECK(r2["settled_from"] == again.settled_path);
   CHECK(r2["settle_time_s"] == r["settle_time_s"]);

@@ -186,8 +186,10 @@ TEST_CASE("a periodic-cell run reports the bed's own particle count") {
   const long expected = periodic_bed_particle_count(probe);
   REQUIRE(expected != s.bed.particle_count);
   const fs::path dir = fresh_dir("periodic_count");
-  run_dem(s, d, options(dir, 2e-4, 1));
+  const DemResult typed = run_dem(s, d, options(dir, 2e-4, 1));
   const auto r = nlohmann::json::parse(file_text(dir / result_file));
+  CHECK(r == to_json(typed));  // the file holds what the run returned
+  CHECK(r["engine"] == "embedded");
   CHECK(r["particles_initial"].get<long>() == expected);
   CHECK(r["particles_final"].get<long>() == expected);
   // 0.2 ms at 40 Hz measures no period: the state is undetermined, not "stationary".
