@@ -114,7 +114,7 @@ void compare_point(const CompareOptionsCli& o, const Scenario& s,
   for (const auto& [params, m] : runs) {
     PredictOptions po;
     po.max_periods = o.max_periods;
-    po.record_trajectory = layer_plot && m->name() == "layered";
+    po.record_trajectory = layer_plot && m->capabilities().reports_layers;
     po.trajectory_periods = 1;
     po.samples_per_period = 200;
     const auto t0 = std::chrono::steady_clock::now();
@@ -123,7 +123,7 @@ void compare_point(const CompareOptionsCli& o, const Scenario& s,
     std::printf("  %-12s %+12.4f %6d %9.4f %8s %10.2f\n", m->name().c_str(),
                 units::m_to_mm(p.conveying_velocity_m_s), state_number(p.state), p.conveying_rate_per_s,
                 p.steady ? "yes" : "no", ms);
-    if (m->name() == "layered") {
+    if (m->capabilities().reports_layers) {
       const int n = static_cast<int>(p.extra.at("layers"));
       for (int k = 1; k <= n; ++k) {
         const std::string key = "layer" + std::to_string(k) + "_";

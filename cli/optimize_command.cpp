@@ -29,6 +29,7 @@
 #include "core/units.hpp"
 #include "dem/run.hpp"
 #include "dem/settings.hpp"
+#include "models/prediction_json.hpp"
 #include "optimize/design.hpp"
 #include "optimize/design_file.hpp"
 
@@ -172,7 +173,7 @@ dem::DemResult run_dem_check(const Scenario& s, const std::string& dir, const Op
 }
 
 nlohmann::json point_json(const DesignPoint& d) {
-  return {{"values", d.values}, {"objective", d.objective}, {"prediction", prediction_to_json(d.prediction)}};
+  return {{"values", d.values}, {"objective", d.objective}, {"prediction", to_json(d.prediction)}};
 }
 
 nlohmann::json estimate_json(const DesignPoint& d) {

@@ -17,6 +17,7 @@
 #include "core/scenario_io.hpp"
 #include "core/text_file.hpp"
 #include "core/units.hpp"
+#include "models/prediction_json.hpp"
 
 namespace vibcon::cli {
 
@@ -107,7 +108,7 @@ void run(const PredictOptionsCli& o) {
   const std::string& calibration = choice.calibration;
   const std::optional<CalibratedRange>& range = choice.range;
   if (o.json) {
-    nlohmann::json j = prediction_to_json(p);
+    nlohmann::json j = to_json(p);
     j["wall_time_ms"] = wall_ms;
     j["parameters"] = params;
     j["calibration"] = calibration;

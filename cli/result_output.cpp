@@ -1,4 +1,4 @@
-// JSON and CSV forms of model results.
+// CSV form of model series (trajectories, layers).
 #include "cli/result_output.hpp"
 
 #include <iomanip>
@@ -9,24 +9,6 @@
 #include "core/units.hpp"
 
 namespace vibcon::cli {
-
-nlohmann::json prediction_to_json(const Prediction& p) {
-  return {{"model", p.model},
-          {"conveying_velocity_mm_s", units::m_to_mm(p.conveying_velocity_m_s)},
-          {"period_spread_mm_s", units::m_to_mm(p.period_spread_m_s)},
-          {"standard_error_mm_s", units::m_to_mm(p.standard_error_m_s)},
-          {"flow_state", state_number(p.state)},
-          {"flow_state_description", state_description(p.state)},
-          {"conveying_rate_per_s", p.conveying_rate_per_s},
-          {"vibration_strength", p.vibration_strength},
-          {"tips_crossed_per_period", p.tips_crossed_per_period},
-          {"stick_fraction", p.stick_fraction},
-          {"periods_simulated", p.periods_simulated},
-          {"steady", p.steady},
-          {"steady_period_multiple", p.steady_period_multiple},
-          {"confined", p.confined},
-          {"extra", p.extra}};
-}
 
 void write_series_csv(const std::string& path, const Series& series, const Scenario& s) {
   AtomicFile f(path);

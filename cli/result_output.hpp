@@ -1,15 +1,13 @@
-// Writing model results: Prediction as JSON, series as CSV with provenance comment lines.
+// Writing model series as CSV with provenance comment lines (the JSON form of a result is
+// models/prediction_json.hpp).
 #pragma once
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "core/scenario.hpp"
 #include "models/model.hpp"
 
 namespace vibcon::cli {
 
-nlohmann::json prediction_to_json(const Prediction& p);
 // CSV with "# key: value" provenance lines first; written atomically.
 void write_series_csv(const std::string& path, const Series& series, const Scenario& s);
 

@@ -9,6 +9,7 @@ add_library(vibcon_models
   layered.cpp
   oblique.cpp
   physical_bounds.cpp
+  prediction_json.cpp
   registry.cpp
   single_body.cpp
   steady_state.cpp

@@ -58,12 +58,24 @@ struct Prediction {
   Series trajectory;                    // on request
 };
 
+// What a model answers beyond v_c, so that callers ask the model rather than test its name.
+struct ModelCapabilities {
+  // The trough's bending mode is the model's own (free parameters), so its normal motion is
+  // that mode's response: a design needs no margin kept from the resonance, and a fixed normal
+  // motion given with the drive is refused.
+  bool own_trough_mode = false;
+  // Prediction::extra holds "layers" and per layer k "layerk_vc_mm_s", "layerk_vp_mean_abs_mm_s",
+  // "layerk_lag_deg" and "layerk_lag_ms"; a trajectory holds the layers' motion.
+  bool reports_layers = false;
+};
+
 class Model {
  public:
   virtual ~Model() = default;
   virtual std::string name() const = 0;
   virtual std::string description() const = 0;
   virtual std::vector<FreeParameter> parameters() const = 0;
+  virtual ModelCapabilities capabilities() const { return {}; }
   // Parameters are resolved with resolve_parameters() by the caller's values.
   virtual Prediction predict(const Scenario& s, const ParameterValues& values,
                              const PredictOptions& options) const = 0;

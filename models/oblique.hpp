@@ -16,6 +16,7 @@ class ObliqueModel : public Model {
   std::string name() const override { return "oblique"; }
   std::string description() const override;
   std::vector<FreeParameter> parameters() const override;
+  ModelCapabilities capabilities() const override { return {.own_trough_mode = true}; }
   Prediction predict(const Scenario& s, const ParameterValues& values,
                      const PredictOptions& options) const override;
 };

@@ -68,7 +68,8 @@ std::pair<double, double> range_of(const DesignProblem& p, const std::string& na
   return {x, x};
 }
 
-bool uses_oblique_model(const DesignProblem& p) { return p.model->name() == "oblique"; }
+// A model with its own bending mode answers the resonance itself: no margin to keep.
+bool model_has_own_trough_mode(const DesignProblem& p) { return p.model->capabilities().own_trough_mode; }
 
 struct Conditions {
   std::vector<double> gravities;
@@ -209,7 +210,7 @@ std::vector<std::pair<std::string, double>> design_constraint_values(
   };
   if (d_mm > 0.0 && c.min_fin_height_particles > 0.0)
     out.push_back({"min_fin_height", 1.0 - h_mm / (c.min_fin_height_particles * d_mm)});
-  if (c.resonance_margin_hz > 0.0 && !uses_oblique_model(p))
+  if (c.resonance_margin_hz > 0.0 && !model_has_own_trough_mode(p))
     out.push_back({"resonance_margin", 1.0 - std::abs(f - c.resonance_hz) / c.resonance_margin_hz});
   if (const QuantityRange* q = p.within ? find_range(*p.within, "vibration_strength") : nullptr) {
     // Gamma at every gravity the design is valued at: the lowest gives the highest Gamma,
@@ -341,7 +342,7 @@ void validate_design(const DesignProblem& p) {
   if (units::mm_to_m(a_lo) * w_lo * w_lo / g_min > c.max_gamma)
     infeasible("max_gamma = " + number(c.max_gamma),
                "the smallest amplitude and frequency allowed already exceed it");
-  if (c.resonance_margin_hz > 0.0 && !uses_oblique_model(p)) {
+  if (c.resonance_margin_hz > 0.0 && !model_has_own_trough_mode(p)) {
     const double lo = std::max(f_lo, c.min_frequency_hz), hi = std::min(f_hi, c.max_frequency_hz);
     if (lo >= c.resonance_hz - c.resonance_margin_hz && hi <= c.resonance_hz + c.resonance_margin_hz)
       infeasible("resonance_margin_hz = " + number(c.resonance_margin_hz),

@@ -15,6 +15,7 @@
 #include "core/scenario.hpp"
 #include "core/text_file.hpp"
 #include "core/units.hpp"
+#include "models/prediction_json.hpp"
 #include "models/registry.hpp"
 
 using namespace vibcon;
@@ -38,12 +39,7 @@ const nlohmann::json points = nlohmann::json::parse(R"([
 
 nlohmann::json prediction_row(const Model& m, const ParameterValues& values, const nlohmann::json& overrides) {
   const Scenario s = calibrate::apply_overrides(paper_scenario(), overrides, "golden");
-  const Prediction p = m.predict(s, values, PredictOptions{});
-  return {{"overrides", overrides},
-          {"v_c_mm_s", units::m_to_mm(p.conveying_velocity_m_s)},
-          {"state", static_cast<int>(p.state)},
-          {"steady", p.steady},
-          {"periods_simulated", p.periods_simulated}};
+  return {{"overrides", overrides}, {"prediction", to_json(m.predict(s, values, PredictOptions{}))}};
 }
 
 nlohmann::json current_table() {
@@ -80,12 +76,26 @@ TEST_CASE("every model under its shipped calibration gives the recorded answers"
     for (size_t i = 0; i < got.size(); ++i) {
       INFO(got[i]["overrides"].dump());
       CHECK(want[i]["overrides"] == got[i]["overrides"]);
+      // Through the one reader: the recorded table is a file of model results.
+      const Prediction w = prediction_from_json(want[i]["prediction"], golden_path);
+      const Prediction g = prediction_from_json(got[i]["prediction"], "now");
       // Bit-for-bit on one machine; the margin only absorbs another compiler's last digits.
-      const double w = want[i]["v_c_mm_s"].get<double>(), g = got[i]["v_c_mm_s"].get<double>();
-      CHECK(std::abs(g - w) <= 1e-9 * std::abs(w) + 1e-9);
-      CHECK(want[i]["state"] == got[i]["state"]);
-      CHECK(want[i]["steady"] == got[i]["steady"]);
-      CHECK(want[i]["periods_simulated"] == got[i]["periods_simulated"]);
+      auto close = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(a) + 1e-12; };
+      CHECK(close(w.conveying_velocity_m_s, g.conveying_velocity_m_s));
+      CHECK(close(w.standard_error_m_s, g.standard_error_m_s));
+      CHECK(close(w.conveying_rate_per_s, g.conveying_rate_per_s));
+      CHECK(close(w.stick_fraction, g.stick_fraction));
+      CHECK(close(w.tips_crossed_per_period, g.tips_crossed_per_period));
+      CHECK(w.state == g.state);
+      CHECK(w.steady == g.steady);
+      CHECK(w.periods_simulated == g.periods_simulated);
+      CHECK(w.confined == g.confined);
+      REQUIRE(w.extra.size() == g.extra.size());
+      for (const auto& [key, value] : w.extra) {
+        INFO(key);
+        REQUIRE(g.extra.count(key) == 1);
+        CHECK(close(value, g.extra.at(key)));
+      }
     }
   }
 }

@@ -2,6 +2,7 @@ vibcon_add_test_suite(models_tests
   contact_path_test.cpp
   cvode_integrator_test.cpp
   physical_bounds_test.cpp
+  prediction_json_test.cpp
   registry_test.cpp
   single_body_test.cpp
   steady_state_test.cpp

@@ -77,3 +77,31 @@ TEST_CASE("every model: recording a trajectory leaves the answer bit for bit as 
     }
   }
 }
+
+TEST_CASE("every model's capabilities are what it does") {
+  PredictOptions o;
+  const Scenario s = test::at(0.4, 40.0);
+  for (const auto& m : all_models()) {
+    INFO(m->name());
+    const ModelCapabilities c = m->capabilities();
+    const Prediction p = m->predict(s, {}, o);
+    // Layers reported: the count and each layer's figures, and nothing of the kind otherwise.
+    CHECK(p.extra.count("layers") == (c.reports_layers ? 1u : 0u));
+    if (c.reports_layers) {
+      const int n = static_cast<int>(p.extra.at("layers"));
+      REQUIRE(n >= 1);
+      for (int k = 1; k <= n; ++k)
+        for (const char* what : {"_vc_mm_s", "_vp_mean_abs_mm_s", "_lag_deg", "_lag_ms"})
+          CHECK(p.extra.count("layer" + std::to_string(k) + what) == 1);
+    }
+    // A model whose normal motion is its own bending mode's cannot take a fixed one as well;
+    // every other model answers to the fixed one (at a point where every model conveys).
+    const Scenario moving = test::at(1.0, 40.0);
+    Scenario fixed_normal = moving;
+    fixed_normal.drive = Drive(moving.drive.amplitude_m(), moving.drive.frequency_hz(), NormalMotion{0.1, 0.0});
+    if (c.own_trough_mode)
+      CHECK_THROWS_AS(m->predict(fixed_normal, {}, o), InputError);
+    else
+      CHECK(m->predict(fixed_normal, {}, o).conveying_velocity_m_s != m->predict(moving, {}, o).conveying_velocity_m_s);
+  }
+}
