@@ -9,6 +9,7 @@
 #include "core/input_error.hpp"
 #include "core/provenance.hpp"
 #include "core/text_file.hpp"
+#include "models/registry.hpp"
 #include "core/units.hpp"
 
 namespace vibcon::calibrate {
@@ -97,7 +98,7 @@ nlohmann::json calibration_to_json(const FitProblem& problem, const FitResult& r
       {"format", "vibcon-calibration"},
       {"version", calibration_format_version},
       {"model", problem.model->name()},
-      {"parameters", result.values},
+      {"parameters", parameters_to_json(*problem.model, result.values)},
       {"free", free_names},
       {"estimates", estimates},
       {"correlation", corr},
@@ -152,11 +153,7 @@ Calibration read_calibration(const std::string& path, const Model& model) {
     throw InputError("calibration file " + path + ": calibrates model \"" + m + "\", not \"" + model.name() + "\"");
   if (!j.contains("parameters") || !j.at("parameters").is_object())
     throw InputError("calibration file " + path + ": parameters missing");
-  ParameterValues given;
-  for (const auto& [name, value] : j.at("parameters").items()) {
-    if (!value.is_number()) throw InputError("calibration file " + path + " parameters." + name + ": must be a number");
-    given[name] = value.get<double>();
-  }
+  const ParameterValues given = parameters_from_json(model, j.at("parameters"), "calibration file " + path + " parameters");
   Calibration c{m, path, path, {}, std::nullopt};
   try {
     c.parameters = resolve_parameters(model, given);
@@ -166,6 +163,31 @@ Calibration read_calibration(const std::string& path, const Model& model) {
   if (j.contains("calibrated_range"))
     c.range = calibrated_range_from_json(j.at("calibrated_range"), "calibration file " + path);
   return c;
+}
+
+nlohmann::json parameters_to_json(const Model& model, const ParameterValues& values) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, value] : values) j[name] = value;
+  for (const FreeParameter& p : model.parameters())
+    if (p.kind == ParameterKind::Switch && j.contains(p.name)) j[p.name] = j[p.name].get<double>() == 1.0;
+  return j;
+}
+
+ParameterValues parameters_from_json(const Model& model, const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) throw InputError(where + ": must be an object");
+  ParameterValues given;
+  for (const auto& [name, value] : j.items()) {
+    const FreeParameter p = find_parameter(model, name, where + " " + model.name() + " parameter");
+    if (p.kind == ParameterKind::Switch && value.is_boolean()) {
+      given[name] = value.get<bool>() ? 1.0 : 0.0;
+    } else if (value.is_number()) {
+      given[name] = value.get<double>();
+    } else {
+      throw InputError(where + "." + name + ": must be " +
+                       (p.kind == ParameterKind::Switch ? "true or false" : "a number") + ", not " + value.dump());
+    }
+  }
+  return given;
 }
 
 std::string shipped_calibration_path(const std::string& model_name) {

@@ -35,6 +35,12 @@ struct Calibration {
   std::optional<CalibratedRange> range;
 };
 
+// A model's parameter values as JSON: switches as false / true, the others as numbers.
+nlohmann::json parameters_to_json(const Model& model, const ParameterValues& values);
+// Read back, taking a switch as a boolean or as 0 / 1 (files written before switches were
+// booleans); InputError naming `where` and the parameter for anything else. Not resolved.
+ParameterValues parameters_from_json(const Model& model, const nlohmann::json& j, const std::string& where);
+
 nlohmann::json calibrated_range_to_json(const CalibratedRange& r);
 // InputError naming `where` for a malformed range.
 CalibratedRange calibrated_range_from_json(const nlohmann::json& j, const std::string& where);

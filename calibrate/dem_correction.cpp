@@ -13,6 +13,7 @@
 #include "core/similarity.hpp"
 #include "core/text_file.hpp"
 #include "core/units.hpp"
+#include "models/registry.hpp"
 
 namespace vibcon::calibrate {
 
@@ -204,7 +205,7 @@ nlohmann::json dem_correction_to_json(const DemCorrection& c) {
           {"version", dem_correction_format_version},
           {"model", c.model},
           {"model_calibration", c.model_calibration},
-          {"model_parameters", c.model_parameters},
+          {"model_parameters", parameters_to_json(find_model(c.model), c.model_parameters)},
           {"calibrated_range", calibrated_range_to_json(c.range)},
           {"velocity_scale_mm_s", units::m_to_mm(c.velocity_scale_m_s)},
           {"hyperparameters",
@@ -226,10 +227,7 @@ DemCorrection read_dem_correction(const std::string& path, const Model& model) {
   const nlohmann::json& m = need(j, "model", path);
   if (!m.is_string() || m.get<std::string>() != model.name())
     throw InputError(where_in(path, "model") + ": is " + m.dump() + ", not " + model.name());
-  ParameterValues given;
-  const nlohmann::json& mp = need(j, "model_parameters", path);
-  if (!mp.is_object()) throw InputError(where_in(path, "model_parameters") + ": must be an object");
-  for (const auto& [name, v] : mp.items()) given[name] = need_number(mp, name, path + " model_parameters");
+  const ParameterValues given = parameters_from_json(model, need(j, "model_parameters", path), where_in(path, "model_parameters"));
   const ParameterValues params = resolve_parameters(model, given);
   const CalibratedRange range = calibrated_range_from_json(need(j, "calibrated_range", path), path);
   const double scale = units::mm_to_m(need_number(j, "velocity_scale_mm_s", path));

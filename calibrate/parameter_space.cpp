@@ -67,12 +67,13 @@ ParameterSpace make_parameter_space(const Model& model, const std::vector<std::s
   std::vector<std::string> names = free_names;
   if (names.empty())
     for (const auto& p : params)
-      if (!p.whole_number) names.push_back(p.name);
+      if (p.fitted()) names.push_back(p.name);
   for (const auto& item : fixed) {
     const auto [name, text] = split(item, '=', "--fix", "NAME=VALUE");
     const FreeParameter& p = declared(params, model, name, "--fix");
-    const double v = parse_finite_number("--fix " + name, text);
+    const double v = parse_parameter_value(p, text, "--fix " + name);
     require_in_closed("--fix " + name, v, p.lower, p.upper);
+    if (!p.fitted()) resolve_parameters(model, {{name, v}});  // a whole number or a switch
     space.fixed[name] = v;
     names.erase(std::remove(names.begin(), names.end(), name), names.end());
     if (std::find(free_names.begin(), free_names.end(), name) != free_names.end())
@@ -80,9 +81,10 @@ ParameterSpace make_parameter_space(const Model& model, const std::vector<std::s
   }
   for (const auto& name : names) {
     const FreeParameter& p = declared(params, model, name, "--free");
-    if (p.whole_number)
-      throw InputError("--free " + name + ": only whole values are valid, so it cannot be fitted; "
-                       "hold it with --fix " + name + "=VALUE and compare fits");
+    if (!p.fitted())
+      throw InputError("--free " + name + ": " +
+                       (p.kind == ParameterKind::Switch ? std::string("a switch") : std::string("only whole values are valid")) +
+                       ", so it cannot be fitted; hold it with --fix " + name + "=VALUE and compare fits");
     if (std::any_of(space.free.begin(), space.free.end(), [&](const FreeSpec& f) { return f.name == name; }))
       throw InputError("--free " + name + ": named twice");
     space.free.push_back({p.name, p.unit, p.lower, p.upper, p.default_value, false});

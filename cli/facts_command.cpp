@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "calibrate/calibration_file.hpp"
 #include "calibrate/facts_check.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
@@ -83,7 +84,7 @@ void run(const FactsOptionsCli& o) {
   if (!o.json_path.empty()) require_writable_output("--json", o.json_path);
   const std::string facts_file = o.facts_path.empty() ? data_file("datasets/paper-facts.json").string() : o.facts_path;
   const calibrate::Dataset facts = calibrate::read_dataset(facts_file);
-  if (o.observe_s) require_positive("--observe-s", *o.observe_s);
+  if (o.observe_s) require_in_closed("--observe-s", *o.observe_s, 1.0, 1e6);
   const calibrate::StateRule rule{o.observe_s.value_or(0.0)};
   const std::string rule_text = rule.describe(facts.base);  // refuses a heap that cannot be watched
   calibrate::FactsReport report;
@@ -103,7 +104,7 @@ void run(const FactsOptionsCli& o) {
       return calibrate::FactObservation{p.conveying_velocity_m_s, p.period_spread_m_s, 0};
     }, rule);
     observer = "model " + model.name() + " (" + choice.calibration + ")";
-    source = {{"model", model.name()}, {"calibration", choice.calibration}, {"parameters", choice.parameters}};
+    source = {{"model", model.name()}, {"calibration", choice.calibration}, {"parameters", calibrate::parameters_to_json(model, choice.parameters)}};
   }
   print_report(report, observer, rule_text);
   if (!o.json_path.empty()) {

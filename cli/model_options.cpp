@@ -117,7 +117,7 @@ ModelChoice chosen_parameters(const ModelOptions& o, const Model& model) {
     if (eq == std::string::npos || eq == 0)
       throw InputError("--param " + item + ": expected NAME=VALUE");
     const std::string name = item.substr(0, eq), text = item.substr(eq + 1);
-    given[name] = parse_finite_number("--param " + name, text);
+    given[name] = parse_parameter_value(find_parameter(model, name, "--param"), text, "--param " + name);
   }
   return {resolve_parameters(model, given), calibration ? calibration->label : "model defaults",
           calibration ? calibration->range : std::nullopt};

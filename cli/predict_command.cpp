@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "calibrate/calibration_file.hpp"
 #include "calibrate/dem_correction.hpp"
 #include "cli/commands.hpp"
 #include "cli/option_names.hpp"
@@ -110,7 +111,7 @@ void run(const PredictOptionsCli& o) {
   if (o.json) {
     nlohmann::json j = to_json(p);
     j["wall_time_ms"] = wall_ms;
-    j["parameters"] = params;
+    j["parameters"] = calibrate::parameters_to_json(model, params);
     j["calibration"] = calibration;
     j["predictor"] = predictor_report(o.model, model);
     j["warnings"] = warnings;

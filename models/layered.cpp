@@ -78,7 +78,7 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
   // forward resistance tan(beta + phi_w) = 1.58 of the paper's fins; below that the fins give
   // no ratchet.
   return {
-      {"layers", "1", "number of layers (whole number)", 1.0, 20.0, 3.0, true},
+      {"layers", "1", "number of layers (whole number)", 1.0, 20.0, 3.0, ParameterKind::WholeNumber},
       {"bulk_friction", "1", "Coulomb friction between layers (effective bulk friction)", 0.01, 50.0, 0.65},
       {"chain_shear_modulus", "rho_p g d",
        "elastic shear stiffness of the force chains, G / (rho_p g d) (K = G / layer thickness)",
@@ -89,9 +89,9 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
        0.01, 100.0, 2.0},
       {"wall_friction_factor", "1", "floor friction = factor * material.friction_pw", 0.05, 3.0, 1.0},
       {"fin_body", "1",
-       "bottom layer: 0 the ratchet of a bed over sand-filled valleys, 1 the single body on the "
-       "bare fin path (whole number)",
-       0.0, 1.0, 0.0, true},
+       "bottom layer: off, the ratchet of a bed over sand-filled valleys; on, the single body on "
+       "the bare fin path (a switch)",
+       0.0, 1.0, 0.0, ParameterKind::Switch},
       // The floor drag and the fluidised film (models/film_flow) are off by default, so the
       // chains alone are the layered model; a calibration against DEM turns them on.
       {"floor_drag", "sqrt(g/d)",
@@ -109,8 +109,8 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
        "the chains' conveying scales as (h_F / 4 d)^exponent: taller fins, in grains, carry the bed better",
        0.0, 5.0, 0.0},
       // The gentle faces' throw (models/gentle_throw), off by default like the film.
-      {"gentle_throw", "1", "gentle faces throw the bed above a lift Gamma tan(beta): 0 off, 1 on (whole number)",
-       0.0, 1.0, 0.0, true},
+      {"gentle_throw", "1", "gentle faces throw the bed above a lift Gamma tan(beta) (a switch)",
+       0.0, 1.0, 0.0, ParameterKind::Switch},
       {"throw_onset_lift", "1", "gentle-face lift Gamma tan(beta) at which the throw starts", 0.0,
        50.0, 1.0},
       {"throw_span_lift", "1", "gentle-face lift above the onset at which the whole bed is thrown",
@@ -570,9 +570,7 @@ Prediction LayeredSimulation::run() {
 Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& values,
                                  const PredictOptions& options) const {
   const ParameterValues p = resolve_parameters(*this, values);
-  const double layers = p.at("layers");
-  if (layers != std::floor(layers))
-    throw_bad_field("layered.layers", layers, "must be a whole number in [1, 20]");
+  const double layers = p.at("layers");  // whole, as resolve_parameters checks
   validate(options);  // before the model is set up
   Setup setup;
   setup.n = static_cast<int>(layers);
@@ -592,10 +590,7 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   setup.floor_drag = p.at("floor_drag") * std::sqrt(g / d);
   setup.floor = ratchet_law(s.trough.fins, p.at("wall_friction_factor") * s.material.friction_pw,
                             p.at("tip_shear_friction"));
-  const double fin_body = p.at("fin_body");
-  if (fin_body != 0.0 && fin_body != 1.0)
-    throw_bad_field("layered.fin_body", fin_body, "must be 0 (ratchet) or 1 (fin body)");
-  setup.fin_body = fin_body == 1.0;
+  setup.fin_body = p.at("fin_body") == 1.0;
   // Restitution 0, the single body's default: a granular lump hitting a face keeps no normal
   // velocity.
   setup.body = {p.at("wall_friction_factor") * s.material.friction_pw, 0.0};
@@ -607,10 +602,7 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
     throw_bad_field("layered.fin_grip_exponent", p.at("fin_grip_exponent"),
                     "must be 0 with fin_body = 1 (the fin body follows the fins' height itself)");
   setup.grip = fin_grip(s, p.at("fin_grip_exponent"));
-  const double gentle = p.at("gentle_throw");
-  if (gentle != 0.0 && gentle != 1.0)
-    throw_bad_field("layered.gentle_throw", gentle, "must be 0 (off) or 1 (on)");
-  setup.gentle = {gentle == 1.0, p.at("throw_onset_lift"), p.at("throw_span_lift"),
+  setup.gentle = {p.at("gentle_throw") == 1.0, p.at("throw_onset_lift"), p.at("throw_span_lift"),
                   p.at("throw_drift")};
   LayeredSimulation sim(s, setup, options);
   Prediction pred = sim.run();

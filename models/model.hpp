@@ -11,6 +11,10 @@
 
 namespace vibcon {
 
+// How a parameter's values are read. Whole numbers and switches are held, never fitted, by a
+// calibration; a switch is off (0) or on (1), and files write it as false / true.
+enum class ParameterKind { Real, WholeNumber, Switch };
+
 struct FreeParameter {
   std::string name;
   std::string unit;  // "1" for dimensionless
@@ -18,7 +22,8 @@ struct FreeParameter {
   double lower;
   double upper;
   double default_value;
-  bool whole_number = false;  // only whole values are valid: calibration holds it fixed
+  ParameterKind kind = ParameterKind::Real;
+  bool fitted() const { return kind == ParameterKind::Real; }
 };
 
 // Values by parameter name; names left out take their defaults.
@@ -89,7 +94,15 @@ class Model {
 // (NaN included); every model checks its options with it before it starts.
 void validate(const PredictOptions& o);
 
-// Defaults filled in; InputError for an unknown name or a value outside the bounds.
+// Defaults filled in; InputError for an unknown name, a value outside the bounds, a fraction
+// of a whole number, or a switch neither 0 nor 1.
 ParameterValues resolve_parameters(const Model& m, const ParameterValues& given);
+
+// The parameter of that name; InputError listing the model's parameters when it has none.
+FreeParameter find_parameter(const Model& m, const std::string& name, const std::string& field);
+
+// A value given as text (an option, --fix): a number, and for a switch also on / off / true /
+// false; InputError naming `field` otherwise.
+double parse_parameter_value(const FreeParameter& p, const std::string& text, const std::string& field);
 
 }  // namespace vibcon

@@ -47,25 +47,45 @@ void validate(const PredictOptions& o) {
     throw_bad_field("trajectory_periods", o.trajectory_periods, "must be in [1, 10000]");
 }
 
+FreeParameter find_parameter(const Model& m, const std::string& name, const std::string& field) {
+  const std::vector<FreeParameter> params = m.parameters();
+  for (const FreeParameter& p : params)
+    if (p.name == name) return p;
+  if (const std::string retired = m.retired_parameter(name); !retired.empty())
+    throw InputError(field + " " + name + ": " + retired);
+  std::string known;
+  for (const auto& p : params) known += (known.empty() ? "" : ", ") + p.name;
+  throw InputError(field + " " + name + ": unknown; the model's parameters are " + (known.empty() ? "none" : known));
+}
+
 ParameterValues resolve_parameters(const Model& m, const ParameterValues& given) {
   ParameterValues out;
-  const auto params = m.parameters();
-  for (const auto& p : params) out[p.name] = p.default_value;
+  for (const auto& p : m.parameters()) out[p.name] = p.default_value;
   for (const auto& [name, value] : given) {
-    auto it = std::find_if(params.begin(), params.end(),
-                           [&](const FreeParameter& p) { return p.name == name; });
-    if (it == params.end()) {
-      if (const std::string retired = m.retired_parameter(name); !retired.empty())
-        throw_bad_field(m.name() + " parameter", name, retired);
-      std::string known;
-      for (const auto& p : params) known += (known.empty() ? "" : ", ") + p.name;
-      throw_bad_field(m.name() + " parameter", name,
-                      "unknown; the model's parameters are " + (known.empty() ? "none" : known));
-    }
-    require_in_closed(m.name() + "." + name, value, it->lower, it->upper);
+    const FreeParameter p = find_parameter(m, name, m.name() + " parameter");
+    const std::string field = m.name() + "." + name;
+    require_in_closed(field, value, p.lower, p.upper);
+    if (p.kind == ParameterKind::Switch && value != 0.0 && value != 1.0)
+      throw_bad_field(field, value, "is a switch: 0 (off) or 1 (on)");
+    if (p.kind == ParameterKind::WholeNumber && value != std::floor(value))
+      throw_bad_field(field, value, "must be a whole number in [" + format_number(p.lower) + ", " +
+                                        format_number(p.upper) + "]");
     out[name] = value;
   }
   return out;
+}
+
+double parse_parameter_value(const FreeParameter& p, const std::string& text, const std::string& field) {
+  if (p.kind == ParameterKind::Switch) {
+    if (text == "on" || text == "true") return 1.0;
+    if (text == "off" || text == "false") return 0.0;
+  }
+  try {
+    return parse_finite_number(field, text);
+  } catch (const InputError&) {
+    if (p.kind != ParameterKind::Switch) throw;
+    throw_bad_field(field, "\"" + text + "\"", "is a switch: on, off, true, false, 1 or 0");
+  }
 }
 
 }  // namespace vibcon

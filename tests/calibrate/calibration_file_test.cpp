@@ -102,3 +102,22 @@ TEST_CASE("a calibration file with a retired dimensional parameter is refused wi
   CHECK_THROWS_WITH(read_calibration(write_json("retired", j).string(), m),
                     Catch::Matchers::Contains("chain_shear_modulus") && Catch::Matchers::Contains("77.07"));
 }
+
+TEST_CASE("switches are written as booleans and read as booleans or as 0 / 1", "[calibrate][calibration-file]") {
+  const Model& m = find_model("layered");
+  const nlohmann::json j = parameters_to_json(m, {{"gentle_throw", 1.0}, {"fin_body", 0.0}, {"layers", 3.0}});
+  CHECK(j["gentle_throw"] == true);
+  CHECK(j["fin_body"] == false);
+  CHECK(j["layers"] == 3.0);
+  CHECK(parameters_from_json(m, j, "f") == ParameterValues{{"gentle_throw", 1.0}, {"fin_body", 0.0}, {"layers", 3.0}});
+  // Files from before switches were booleans hold 0 and 1.
+  CHECK(parameters_from_json(m, {{"gentle_throw", 1.0}}, "f").at("gentle_throw") == 1.0);
+  CHECK_THROWS_WITH(parameters_from_json(m, {{"layers", true}}, "f parameters"),
+                    Catch::Matchers::Contains("f parameters.layers: must be a number"));
+  CHECK_THROWS_WITH(parameters_from_json(m, {{"gentle_throw", "on"}}, "f parameters"),
+                    Catch::Matchers::Contains("true or false"));
+  // The shipped calibration holds its switches as booleans and reads back to the same values.
+  const nlohmann::json shipped = nlohmann::json::parse(read_text_file("data/calibrations/layered.json"));
+  CHECK(shipped["parameters"]["gentle_throw"].is_boolean());
+  CHECK(read_calibration("data/calibrations/layered.json", m).parameters.at("gentle_throw") == 1.0);
+}

@@ -105,3 +105,23 @@ TEST_CASE("every model's capabilities are what it does") {
       CHECK(m->predict(fixed_normal, {}, o).conveying_velocity_m_s != m->predict(moving, {}, o).conveying_velocity_m_s);
   }
 }
+
+TEST_CASE("whole numbers and switches take only their values, and switches read on and off") {
+  const Model& layered = find_model("layered");
+  CHECK_THROWS_WITH(resolve_parameters(layered, {{"layers", 2.5}}), Catch::Contains("whole number in [1, 20]"));
+  CHECK_THROWS_WITH(resolve_parameters(layered, {{"gentle_throw", 0.5}}), Catch::Contains("is a switch"));
+  CHECK(resolve_parameters(layered, {{"gentle_throw", 1.0}}).at("gentle_throw") == 1.0);
+  const FreeParameter throw_switch = find_parameter(layered, "gentle_throw", "--param");
+  REQUIRE(throw_switch.kind == ParameterKind::Switch);
+  CHECK_FALSE(throw_switch.fitted());
+  CHECK(parse_parameter_value(throw_switch, "on", "--param") == 1.0);
+  CHECK(parse_parameter_value(throw_switch, "true", "--param") == 1.0);
+  CHECK(parse_parameter_value(throw_switch, "off", "--param") == 0.0);
+  CHECK(parse_parameter_value(throw_switch, "0", "--param") == 0.0);
+  CHECK_THROWS_WITH(parse_parameter_value(throw_switch, "yes", "--param gentle_throw"),
+                    Catch::Contains("--param gentle_throw") && Catch::Contains("on, off, true, false, 1 or 0"));
+  // A number takes no words.
+  CHECK_THROWS_AS(parse_parameter_value(find_parameter(layered, "layers", "--param"), "on", "--param layers"),
+                  InputError);
+  CHECK_THROWS_WITH(find_parameter(layered, "no_such", "--param"), Catch::Contains("gentle_throw"));
+}
