@@ -1,5 +1,7 @@
-# cli: the one `vibcon` executable; thin, every command calls the libraries.
-add_executable(vibcon
+# cli: the one `vibcon` executable; thin, every command calls the libraries. The commands are
+# a library of their own so that the CLI fuzz driver runs the same program in process.
+add_library(vibcon_cli STATIC
+  app.cpp
   cache_command.cpp
   calibrate_command.cpp
   campaign_command.cpp
@@ -8,7 +10,6 @@ add_executable(vibcon
   dem_command.cpp
   dem_liggghts.cpp
   facts_command.cpp
-  main.cpp
   model_options.cpp
   models_command.cpp
   option_names.cpp
@@ -22,6 +23,8 @@ add_executable(vibcon
   sweep_plot.cpp
   verify_command.cpp
 )
-target_link_libraries(vibcon PRIVATE vibcon_models vibcon_optimize vibcon_dem_liggghts vibcon_calibrate
+target_link_libraries(vibcon_cli PUBLIC vibcon_models vibcon_optimize vibcon_dem_liggghts vibcon_calibrate
   CLI11::CLI11 OpenMP::OpenMP_CXX)
+add_executable(vibcon main.cpp)
+target_link_libraries(vibcon PRIVATE vibcon_cli)
 install(TARGETS vibcon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

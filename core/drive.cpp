@@ -16,8 +16,8 @@ Drive::Drive(double amplitude_m, double frequency_hz, NormalMotion normal)
   // Vibratory conveyors run at 0.01-10 mm and 1-1000 Hz; the ranges leave a decade on each
   // side and refuse what no vibrator makes (a 1e5 Hz drive, a 1 m stroke), where the models'
   // time scales run out of the integrators' reach.
-  require_positive("drive.amplitude_mm", amplitude_m * 1e3);
-  require_in_closed("drive.amplitude_mm", amplitude_m * 1e3, 0.0, 100.0);
+  // Below a nanometre (atomic scale) the integrators' tolerances, scaled by A, vanish.
+  require_in_closed("drive.amplitude_mm", amplitude_m * 1e3, 1e-6, 100.0);
   require_in_closed("drive.frequency_hz", frequency_hz, 0.1, 10000.0);
   require_in_closed("drive.normal_amplitude_ratio", normal.amplitude_ratio, 0.0, 10.0);
   require_finite("drive.normal_phase_deg", normal.phase_rad);

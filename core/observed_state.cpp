@@ -18,7 +18,8 @@ double heap_length_m(const Scenario& s) {
 }
 
 ObservationWindow paper_observation(const Scenario& s, double duration_s) {
-  require_positive("observation duration_s", duration_s);
+  // A state is what a run shows over many periods; a second is the shortest such watch here.
+  require_in_closed("observation duration_s", duration_s, 1.0, 1e6);
   const double heap_m = heap_length_m(s);
   if (heap_m >= s.trough.length_m)
     throw_bad_field("bed.sample_volume_mm3", s.bed.sample_volume_m3 / units::mm3,

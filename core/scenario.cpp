@@ -23,6 +23,10 @@ void validate(const Bed& b) {
   require_positive("bed.sample_volume_mm3", b.sample_volume_m3 / units::mm3);
   require_in_closed("bed.sample_volume_mm3", b.sample_volume_m3 / units::mm3, 0.0, 1e9);
   require_in_closed("bed.particle_diameter_mm", units::m_to_mm(b.particle_diameter_m), 0.0, 20.0);
+  // 0 is a point mass; anything finer than a micrometre (1e-320 passed the range) is no grain.
+  if (b.particle_diameter_m > 0.0 && b.particle_diameter_m < 1e-6)
+    throw_bad_field("bed.particle_diameter_mm", units::m_to_mm(b.particle_diameter_m),
+                    "must be 0 (a point mass) or at least 0.001 (a micrometre)");
   require_non_negative("bed.diameter_min_mm", units::m_to_mm(b.diameter_min_m));
   require_non_negative("bed.diameter_max_mm", units::m_to_mm(b.diameter_max_m));
   if (b.diameter_min_m > b.particle_diameter_m || b.diameter_max_m < b.particle_diameter_m)
@@ -36,6 +40,9 @@ void validate(const Bed& b) {
   // mass per layer, which no integrator can step.
   require_in_closed("bed.packing_fraction", b.packing_fraction, 0.1, 0.74);
   require_in_closed("bed.depth_mm", units::m_to_mm(b.depth_m), 0.0, 1000.0);
+  // 0 takes the depth from the sample volume; a bed under a micrometre has no mass to step.
+  if (b.depth_m > 0.0 && b.depth_m < 1e-6)
+    throw_bad_field("bed.depth_mm", units::m_to_mm(b.depth_m), "must be 0 (from the sample volume) or at least 0.001");
 }
 
 void validate(const Trough& t) {
@@ -71,6 +78,10 @@ void validate(const Scenario& s) {
   // From a vacuum to ten times water's viscosity (air 1.8e-5, CO2 1.5e-5 Pa s).
   require_in_closed("environment.gas_viscosity_pa_s", s.environment.gas_viscosity_pa_s, 0.0, 1e-2);
   if (s.trough_modes) validate(*s.trough_modes);
+  if (const double depth = s.bed.effective_depth_m(s.trough); depth < 1e-6)
+    throw_bad_field("bed.sample_volume_mm3", s.bed.sample_volume_m3 / units::mm3,
+                    "spreads to a bed " + format_number(units::m_to_mm(depth)) +
+                        " mm deep over the trough: must give at least 0.001 mm (or give bed.depth_mm)");
   // A vibratory conveyor runs at Gamma of a few to a few tens (the paper's at most 40, a lunar
   // design at Earth's drive some 70); beyond 200 the bed is a gas, which no model here
   // describes, and the answers run away.

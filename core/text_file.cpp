@@ -5,6 +5,7 @@
 #include <csignal>
 #include <sstream>
 #include <stdexcept>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "core/input_error.hpp"
@@ -90,9 +91,15 @@ void require_writable_output(const std::string& option, const std::filesystem::p
   if (!std::filesystem::is_directory(dir, ec))
     throw InputError(option + " = " + path.string() + ": folder " + dir.string() +
                      " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0)
+  // A file made and removed, not access(): root passes access() on folders no file can be
+  // made in (/proc, a read-only mount).
+  const std::filesystem::path probe = dir / (".vibcon-write-test-" + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0)
     throw InputError(option + " = " + path.string() + ": folder " + dir.string() +
                      " is not writable");
+  ::close(fd);
+  ::unlink(probe.c_str());
   if (std::filesystem::is_directory(path, ec))
     throw InputError(option + " = " + path.string() + ": is a folder, not a file");
   require_replaceable(option + " = ", path);

@@ -99,6 +99,9 @@ for cmd in predict sweep; do
   run "frequency beyond any vibrator" frequency_hz --frequency-hz 1e5
   run "friction absurd" friction --friction 10
   run "gravity denormal" gravity --gravity-m-s2 1e-320
+  run "amplitude denormal" amplitude_mm --amplitude-mm 1e-320
+  run "bed depth denormal" depth_mm --bed-depth-mm 1e-320
+  run "grain size denormal" particle_diameter_mm --particle-diameter-mm 1e-320
   run "trough narrower than a grain" width_mm --scenario "$work/narrow.toml"
 done
 expect_predict_rejected "tolerance nan" tolerance --tolerance nan
@@ -187,6 +190,11 @@ expect_refused "facts: a scenario given as the facts" "misspelled.toml" facts --
 expect_refused "facts: --json into a missing folder" "--json" facts --json "$work/no/such/f.json"
 expect_refused "facts: a run watched for no time" "--observe-s" facts --observe-s 0 --json f.json
 expect_refused "facts: a run watched for a negative time" "--observe-s" facts --observe-s -5 --json f.json
+expect_refused "facts: a run watched for a denormal time" "--observe-s" facts --observe-s 1e-320 --json f.json
+# A folder no file can be made in, though root passes access() on it.
+if [ -d /proc ] && ! touch /proc/vibcon-probe 2>/dev/null; then
+  expect_refused "predict --trajectory into /proc" "--trajectory" predict --trajectory /proc/t.csv
+fi
 
 # An infeasible search reports its least-violating point and fails (exit 1), so a script sees it.
 err=$(cd "$work" && "$vibcon" optimize --max-gamma 0.5 --evaluations 100 --starts 1 --no-plot \
