@@ -13,6 +13,7 @@
 // ran within the time cap.
 // Usage: cli_fuzz [--inputs N] [--seed S] [--jobs J] [--time-cap-s T] [--input-cap-s C]
 //                 [--dump-input K]   (print input K of the seed's sequence, to rerun it by hand)
+#include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -287,35 +288,18 @@ struct Args {
   long dump_input = -1;
 };
 
-Args parse(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string f = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "cli_fuzz: %s needs a value\n", f.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (f == "--inputs") a.inputs = std::stoul(next());
-    else if (f == "--seed") a.seed = std::stoull(next());
-    else if (f == "--jobs") a.jobs = std::max(1, std::stoi(next()));
-    else if (f == "--time-cap-s") a.time_cap_s = std::stod(next());
-    else if (f == "--input-cap-s") a.input_cap_s = std::stod(next());
-    else if (f == "--dump-input") a.dump_input = std::stol(next());
-    else {
-      std::fprintf(stderr, "cli_fuzz: unknown option %s\n", f.c_str());
-      std::exit(2);
-    }
-  }
-  return a;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = parse(argc, argv);
+  Args args;
+  CLI::App app{"Fuzz the vibcon command line"};
+  app.add_option("--inputs", args.inputs, "How many inputs")->check(CLI::PositiveNumber);
+  app.add_option("--seed", args.seed, "Seed of the input sequence");
+  app.add_option("--jobs", args.jobs, "Inputs run at once")->check(CLI::Range(1, 64));
+  app.add_option("--time-cap-s", args.time_cap_s, "Time for the whole run [s]")->check(CLI::PositiveNumber);
+  app.add_option("--input-cap-s", args.input_cap_s, "Time for one input [s]")->check(CLI::PositiveNumber);
+  app.add_option("--dump-input", args.dump_input, "Print input K and stop");
+  CLI11_PARSE(app, argc, argv);
   if (args.dump_input >= 0) {
     std::printf("%s\n", joined(make_input(args.seed, static_cast<std::size_t>(args.dump_input))).c_str());
     return 0;

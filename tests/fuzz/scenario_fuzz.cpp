@@ -12,6 +12,8 @@
 // fewer inputs than asked were run within the time cap.
 // Usage: scenario_fuzz [--inputs N] [--seed S] [--time-cap-s T] [--input-cap-s C] [--list-failed]
 //                      [--dump-input K]   (print input K of the seed's sequence, to rerun it by hand)
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -147,31 +149,6 @@ struct Args {
   long dump = -1;  // print the text of this input and stop
 };
 
-Args parse(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string f = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "scenario_fuzz: %s needs a value\n", f.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (f == "--inputs") a.inputs = std::stol(next());
-    else if (f == "--seed") a.seed = std::stoull(next());
-    else if (f == "--time-cap-s") a.time_cap_s = std::stod(next());
-    else if (f == "--input-cap-s") a.input_cap_s = std::stod(next());
-    else if (f == "--list-failed") a.list_failed = true;
-    else if (f == "--dump-input") a.dump = std::stol(next());
-    else {
-      std::fprintf(stderr, "scenario_fuzz: unknown option %s\n", f.c_str());
-      std::exit(2);
-    }
-  }
-  return a;
-}
-
 bool finite_prediction(const Prediction& p) {
   for (double v : {p.conveying_velocity_m_s, p.period_spread_m_s, p.standard_error_m_s, p.conveying_rate_per_s,
                    p.vibration_strength, p.tips_crossed_per_period, p.stick_fraction})
@@ -184,7 +161,15 @@ bool finite_prediction(const Prediction& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = parse(argc, argv);
+  Args args;
+  CLI::App app{"Fuzz the scenario reader and the models"};
+  app.add_option("--inputs", args.inputs, "How many inputs")->check(CLI::PositiveNumber);
+  app.add_option("--seed", args.seed, "Seed of the input sequence");
+  app.add_option("--time-cap-s", args.time_cap_s, "Time for the whole run [s]")->check(CLI::PositiveNumber);
+  app.add_option("--input-cap-s", args.input_cap_s, "Time for one input [s]")->check(CLI::PositiveNumber);
+  app.add_flag("--list-failed", args.list_failed, "List the inputs the models could not answer");
+  app.add_option("--dump-input", args.dump, "Print input K and stop");
+  CLI11_PARSE(app, argc, argv);
   std::mt19937_64 rng(args.seed);
   const std::string base = paper_text();
   std::vector<ParameterValues> calibrated;
