@@ -226,6 +226,40 @@ class LayeredSimulation {
   void start_phase(double t);
   void handle(const CvodeIntegrator::Step& step);
 
+  // State at a period end: velocities, strains (and the fin body's place within its fin
+  // period), modes; two equal ends make a periodic orbit.
+  struct PeriodEnd {
+    std::vector<double> v, e;
+    std::vector<int> modes;
+    double phase = 0.0;
+  };
+  // What the run gathers period by period for the answer.
+  struct History {
+    std::vector<std::vector<double>> disp;          // per layer, per period
+    std::vector<double> floor_stick;                // per period
+    std::vector<std::complex<double>> fundamental;  // of u_k over the last period
+    std::vector<double> mean_abs;                   // of the lab-frame v_p over the last period
+    std::vector<std::vector<double>> rows;          // the trajectory's last periods
+    std::vector<PeriodEnd> ends;
+  };
+  double fin_pitch() const {
+    const FinProfile& fins = s_.trough.fins;
+    return fins.is_smooth() ? 0.0 : fins.pitch_m();
+  }
+  double layer_x(int k) const { return k == 0 ? floor_x() : y_[ix(k)]; }
+  PeriodEnd snapshot() const;
+  bool same_end(const PeriodEnd& a, const PeriodEnd& b) const;
+  void start_at_rest();
+  void run_period(int p, History& h);
+  void add_sample(double ts, History& h) const;
+  std::vector<double> trajectory_row(double ts) const;
+  void integrate_to(double target, double t_end, double& stuck);
+  Prediction summarize(const SteadyStateDetector& detector, History& h) const;
+  std::vector<double> apply_grip_film_and_throw(Prediction& pred, std::vector<double>& vc) const;
+  void report_layers(Prediction& pred, const std::vector<double>& vc, const History& h) const;
+  void fill_trajectory(Prediction& pred, std::vector<std::vector<double>> rows,
+                       const std::vector<double>& mean_shift) const;
+
   const Scenario& s_;
   const Drive& d_;
   Setup k_;
@@ -381,52 +415,34 @@ void LayeredSimulation::handle(const CvodeIntegrator::Step& step) {
   start_phase(t);
 }
 
-Prediction LayeredSimulation::run() {
-  const double T = d_.period_s(), w = d_.omega();
-  // Samples per period for the fundamental of v_p (lags, amplitudes): 32 resolve it to well
-  // under a degree. The integration stops at them, so a recorded trajectory is taken on the
-  // same grid: a finer one for the trajectory alone would move the answer.
-  constexpr int M = layered_samples_per_period;
-  const double dt = T / M;
-  std::vector<std::vector<double>> disp(n_);  // per layer, per period
-  std::vector<double> floor_stick;
-  std::vector<std::complex<double>> fundamental(n_);  // of u_k over the last period
-  std::vector<double> mean_abs(n_);
-  std::vector<std::vector<double>> rows;
-  // State at every period end: velocities, strains (and the fin body's place within its fin
-  // period), modes.
-  struct End {
-    std::vector<double> v, e;
-    std::vector<int> modes;
-    double phase = 0.0;
-  };
-  std::vector<End> ends;
-  const FinProfile& fins = s_.trough.fins;
-  const double pitch = fins.is_smooth() ? 0.0 : fins.pitch_m();
-  auto snapshot = [&]() {
-    End end;
-    for (int k = fins_ ? 1 : 0; k < n_; ++k) end.v.push_back(y_[iu(k)]);
-    for (int k = 1; k < n_; ++k) end.e.push_back(y_[ie(k)]);
-    for (int k = fins_ ? 1 : 0; k < n_; ++k) end.modes.push_back(static_cast<int>(modes_[k]));
-    if (fins_) {
-      const Eigen::Vector2d p = body_->position(), v = body_->velocity();
-      end.v.push_back(v.x());
-      end.v.push_back(v.y());
-      end.modes.push_back(static_cast<int>(body_->mode()));
-      end.modes.push_back(body_->mode() == BodyMode::Flight ? -1 : static_cast<int>(body_->piece()));
-      end.phase = pitch > 0.0 ? p.x() - pitch * std::floor(p.x() / pitch) : 0.0;
-    }
-    return end;
-  };
-  auto same = [&](const End& a, const End& b) {
-    const double vt = 1e-6 * d_.amplitude_m() * w, et = 1e-6 * d_.amplitude_m();
-    for (size_t i = 0; i < a.v.size(); ++i) if (std::abs(a.v[i] - b.v[i]) > vt) return false;
-    for (size_t i = 0; i < a.e.size(); ++i) if (std::abs(a.e[i] - b.e[i]) > et) return false;
-    double dx = std::abs(a.phase - b.phase);
-    if (pitch > 0.0) dx = std::min(dx, pitch - dx);
-    return dx <= et && a.modes == b.modes;
-  };
+LayeredSimulation::PeriodEnd LayeredSimulation::snapshot() const {
+  PeriodEnd end;
+  for (int k = fins_ ? 1 : 0; k < n_; ++k) end.v.push_back(y_[iu(k)]);
+  for (int k = 1; k < n_; ++k) end.e.push_back(y_[ie(k)]);
+  for (int k = fins_ ? 1 : 0; k < n_; ++k) end.modes.push_back(static_cast<int>(modes_[k]));
+  if (fins_) {
+    const double pitch = fin_pitch();
+    const Eigen::Vector2d p = body_->position(), v = body_->velocity();
+    end.v.push_back(v.x());
+    end.v.push_back(v.y());
+    end.modes.push_back(static_cast<int>(body_->mode()));
+    end.modes.push_back(body_->mode() == BodyMode::Flight ? -1 : static_cast<int>(body_->piece()));
+    end.phase = pitch > 0.0 ? p.x() - pitch * std::floor(p.x() / pitch) : 0.0;
+  }
+  return end;
+}
 
+bool LayeredSimulation::same_end(const PeriodEnd& a, const PeriodEnd& b) const {
+  const double pitch = fin_pitch();
+  const double vt = 1e-6 * d_.amplitude_m() * d_.omega(), et = 1e-6 * d_.amplitude_m();
+  for (size_t i = 0; i < a.v.size(); ++i) if (std::abs(a.v[i] - b.v[i]) > vt) return false;
+  for (size_t i = 0; i < a.e.size(); ++i) if (std::abs(a.e[i] - b.e[i]) > et) return false;
+  double dx = std::abs(a.phase - b.phase);
+  if (pitch > 0.0) dx = std::min(dx, pitch - dx);
+  return dx <= et && a.modes == b.modes;
+}
+
+void LayeredSimulation::start_at_rest() {
   if (fins_) {
     body_->start_at_rest([this](double vx) { return body_push(y_.data(), vx); });
     std::copy(body_->state(), body_->state() + FinBody::state_size, y_.begin());
@@ -434,58 +450,95 @@ Prediction LayeredSimulation::run() {
     decide_floor(0.0);
   }
   start_phase(0.0);
-  ends.push_back(snapshot());
+}
+
+// Fig. 18's v_p is the lab-frame velocity (the integral of the force on the grains): amplitude
+// and lag are taken there; its period mean is v_c all the same.
+void LayeredSimulation::add_sample(double ts, History& h) const {
+  const double w = d_.omega();
+  for (int k = 0; k < n_; ++k) {
+    const double v = u_of(k, y_.data()) + d_.x_velocity(ts);
+    h.fundamental[k] += v * std::exp(std::complex<double>(0.0, -w * ts));
+    h.mean_abs[k] += std::abs(v);
+  }
+}
+
+std::vector<double> LayeredSimulation::trajectory_row(double ts) const {
+  std::vector<double> row{ts, d_.x(ts) * 1e3, d_.x_velocity(ts) * 1e3};
+  for (int k = 0; k < n_; ++k) row.push_back(u_of(k, y_.data()) * 1e3);
+  for (int k = 0; k < n_; ++k) row.push_back((u_of(k, y_.data()) + d_.x_velocity(ts)) * 1e3);
+  return row;
+}
+
+// Integrates to target through every event on the way, adding the time the floor spent at rest
+// to stuck step by step.
+void LayeredSimulation::integrate_to(double target, double t_end, double& stuck) {
+  while (t_ < target) {
+    const bool was_stuck = floor_at_rest();
+    const double before = t_;
+    const auto step = cvode_.advance(target, t_end, y_.data());
+    if (fins_) std::copy(y_.begin(), y_.begin() + FinBody::state_size, body_->state());
+    if (was_stuck) stuck += step.t - before;
+    t_ = step.t;
+    if (step.root) handle(step);
+  }
+}
+
+// Period p: sampled M times, each sample reached from the previous one, then integrated to the
+// next; the period's displacements, floor stick, trajectory rows and end state go to h.
+void LayeredSimulation::run_period(int p, History& h) {
+  const double T = d_.period_s();
+  // Samples per period for the fundamental of v_p (lags, amplitudes): 32 resolve it to well
+  // under a degree. The integration stops at them, so a recorded trajectory is taken on the
+  // same grid: a finer one for the trajectory alone would move the answer.
+  constexpr int M = layered_samples_per_period;
+  const double dt = T / M;
+  const double t_end = (p + 1) * T;
+  std::vector<double> x0(n_);
+  for (int k = 0; k < n_; ++k) x0[k] = layer_x(k);
+  std::fill(h.fundamental.begin(), h.fundamental.end(), std::complex<double>(0.0));
+  std::fill(h.mean_abs.begin(), h.mean_abs.end(), 0.0);
+  double stuck = 0.0;
+  const bool keep = o_.record_trajectory;
+  std::vector<std::vector<double>> period_rows;
+  for (int j = 0; j < M; ++j) {
+    const double ts = p * T + j * dt;
+    add_sample(ts, h);
+    if (keep) period_rows.push_back(trajectory_row(ts));
+    const double target = j + 1 == M ? t_end : ts + dt;
+    integrate_to(target, t_end, stuck);
+  }
+  for (int k = 0; k < n_; ++k) h.disp[k].push_back(layer_x(k) - x0[k]);
+  h.floor_stick.push_back(stuck / T);
+  if (keep) {
+    h.rows.insert(h.rows.end(), period_rows.begin(), period_rows.end());
+    const size_t cap = static_cast<size_t>(o_.trajectory_periods) * M;
+    if (h.rows.size() > cap) h.rows.erase(h.rows.begin(), h.rows.end() - cap);
+  }
+  h.ends.push_back(snapshot());
+}
+
+Prediction LayeredSimulation::run() {
+  const double T = d_.period_s();
+  History h;
+  h.disp.resize(n_);
+  h.fundamental.resize(n_);
+  h.mean_abs.resize(n_);
+  start_at_rest();
+  h.ends.push_back(snapshot());
   SteadyStateDetector detector(o_, T);
   for (int p = 0;; ++p) {
-    const double t_end = (p + 1) * T;
-    std::vector<double> x0(n_);
-    for (int k = 0; k < n_; ++k) x0[k] = k == 0 ? floor_x() : y_[ix(k)];
-    std::fill(fundamental.begin(), fundamental.end(), std::complex<double>(0.0));
-    std::fill(mean_abs.begin(), mean_abs.end(), 0.0);
-    double stuck = 0.0;
-    const bool keep = o_.record_trajectory;
-    std::vector<std::vector<double>> period_rows;
-    for (int j = 0; j < M; ++j) {
-      const double ts = p * T + j * dt;
-      // Sample at ts (reached from the previous sample), then integrate to the next one.
-      // Fig. 18's v_p is the lab-frame velocity (the integral of the force on the grains):
-      // amplitude and lag are taken there; its period mean is v_c all the same.
-      for (int k = 0; k < n_; ++k) {
-        const double v = u_of(k, y_.data()) + d_.x_velocity(ts);
-        fundamental[k] += v * std::exp(std::complex<double>(0.0, -w * ts));
-        mean_abs[k] += std::abs(v);
-      }
-      if (keep) {
-        std::vector<double> row{ts, d_.x(ts) * 1e3, d_.x_velocity(ts) * 1e3};
-        for (int k = 0; k < n_; ++k) row.push_back(u_of(k, y_.data()) * 1e3);
-        for (int k = 0; k < n_; ++k) row.push_back((u_of(k, y_.data()) + d_.x_velocity(ts)) * 1e3);
-        period_rows.push_back(std::move(row));
-      }
-      const double target = j + 1 == M ? t_end : ts + dt;
-      while (t_ < target) {
-        const bool was_stuck = floor_at_rest();
-        const double before = t_;
-        const auto step = cvode_.advance(target, t_end, y_.data());
-        if (fins_) std::copy(y_.begin(), y_.begin() + FinBody::state_size, body_->state());
-        if (was_stuck) stuck += step.t - before;
-        t_ = step.t;
-        if (step.root) handle(step);
-      }
-    }
-    for (int k = 0; k < n_; ++k) disp[k].push_back((k == 0 ? floor_x() : y_[ix(k)]) - x0[k]);
-    floor_stick.push_back(stuck / T);
-    if (keep) {
-      rows.insert(rows.end(), period_rows.begin(), period_rows.end());
-      const size_t cap = static_cast<size_t>(o_.trajectory_periods) * M;
-      if (rows.size() > cap) rows.erase(rows.begin(), rows.end() - cap);
-    }
-    ends.push_back(snapshot());
+    run_period(p, h);
     const int done = p + 1;
     double moved = 0.0;  // of the bed's mass centre (equal masses)
-    for (int k = 0; k < n_; ++k) moved += disp[k][p] / n_;
-    if (detector.add_period(moved, [&](int m) { return same(ends[done], ends[done - m]); })) break;
+    for (int k = 0; k < n_; ++k) moved += h.disp[k][p] / n_;
+    if (detector.add_period(moved, [&](int m) { return same_end(h.ends[done], h.ends[done - m]); })) break;
   }
+  return summarize(detector, h);
+}
 
+Prediction LayeredSimulation::summarize(const SteadyStateDetector& detector, History& h) const {
+  const double T = d_.period_s();
   const int periods = detector.periods();
   const SteadyWindow win = detector.window();
   const int multiple = detector.multiple();
@@ -497,20 +550,36 @@ Prediction LayeredSimulation::run() {
   double weighted = 0.0, stick = 0.0;
   std::vector<double> vc(n_);
   for (int k = 0; k < n_; ++k) {
-    for (int i = win.begin; i < win.end; ++i) vc[k] += disp[k][i];
+    for (int i = win.begin; i < win.end; ++i) vc[k] += h.disp[k][i];
     vc[k] /= window * T;
     weighted += vc[k] / n_;  // equal masses
   }
-  for (int i = win.begin; i < win.end; ++i) stick += floor_stick[i];
+  for (int i = win.begin; i < win.end; ++i) stick += h.floor_stick[i];
   // The per-period fractions add up to the window only to rounding.
   pred.stick_fraction = std::min(1.0, stick / window);
   pred.conveying_velocity_m_s = weighted;
   pred.period_spread_m_s = win.spread_m / T;
   pred.standard_error_m_s = win.standard_error_m / T;
-  // The fins' grip (models/fin_grip) scales the chains' period means; the fluidised film's
-  // steady flow on them (models/film_flow) adds a constant per layer; the gentle faces' throw
-  // (models/gentle_throw) then keeps the unthrown part (1 - phi) of each mean and adds the
-  // thrown part's drift. So the period spread above is the chains' own, times grip (1 - phi).
+  const std::vector<double> mean_shift = apply_grip_film_and_throw(pred, vc);
+  const FinProfile& fins = s_.trough.fins;
+  pred.tips_crossed_per_period = fins.is_smooth() ? 0.0 : vc[0] * T / fins.pitch_m();
+  pred.vibration_strength = vibration_strength(s_);
+  pred.state = classify_flow(pred.conveying_velocity_m_s);
+  pred.conveying_rate_per_s = conveying_rate_per_s(pred.conveying_velocity_m_s, s_);
+  report_layers(pred, vc, h);
+  pred.extra["layers"] = n_;
+  pred.extra["events"] = static_cast<double>(events_);
+  pred.extra["cvode_steps"] = static_cast<double>(cvode_.steps_taken());
+  if (o_.record_trajectory) fill_trajectory(pred, std::move(h.rows), mean_shift);
+  return pred;
+}
+
+// The fins' grip (models/fin_grip) scales the chains' period means; the fluidised film's steady
+// flow on them (models/film_flow) adds a constant per layer; the gentle faces' throw
+// (models/gentle_throw) then keeps the unthrown part (1 - phi) of each mean and adds the thrown
+// part's drift. So the period spread is the chains' own, times grip (1 - phi). vc becomes the
+// layers' final means; the shift of each from the chains' own is returned for the trajectory.
+std::vector<double> LayeredSimulation::apply_grip_film_and_throw(Prediction& pred, std::vector<double>& vc) const {
   const std::vector<double> chains = vc;
   for (double& v : vc) v *= k_.grip;
   const FilmFlow film = film_flow(s_, k_.depth, vc, k_.film);
@@ -529,40 +598,42 @@ Prediction LayeredSimulation::run() {
   pred.extra["film_fraction"] = film.fluid_fraction;
   pred.extra["film_viscosity_m2_s"] = film.viscosity_m2_s;
   pred.extra["film_base_velocity_mm_s"] = film.base_velocity_m_s * 1e3;
-  pred.tips_crossed_per_period = fins.is_smooth() ? 0.0 : vc[0] * T / fins.pitch_m();
-  pred.vibration_strength = vibration_strength(s_);
-  pred.state = classify_flow(pred.conveying_velocity_m_s);
-  pred.conveying_rate_per_s = conveying_rate_per_s(pred.conveying_velocity_m_s, s_);
-  // Per layer (1 = bottom, as in Fig. 18): v_c, the amplitude of the lab-frame v_p's
-  // fundamental, its mean magnitude, and its phase lag behind the bottom layer (deg and ms).
-  const double phase0 = std::arg(fundamental[0]);
+  return mean_shift;
+}
+
+// Per layer (1 = bottom, as in Fig. 18): v_c, the amplitude of the lab-frame v_p's fundamental,
+// its mean magnitude, and its phase lag behind the bottom layer (deg and ms).
+void LayeredSimulation::report_layers(Prediction& pred, const std::vector<double>& vc, const History& h) const {
+  constexpr int M = layered_samples_per_period;
+  const double w = d_.omega();
+  const double phase0 = std::arg(h.fundamental[0]);
   for (int k = 0; k < n_; ++k) {
     const std::string key = "layer" + std::to_string(k + 1) + "_";
     pred.extra[key + "vc_mm_s"] = vc[k] * 1e3;
-    pred.extra[key + "vp_amplitude_mm_s"] = 2.0 * std::abs(fundamental[k]) / M * 1e3;
-    pred.extra[key + "vp_mean_abs_mm_s"] = mean_abs[k] / M * 1e3;
-    double lag = phase0 - std::arg(fundamental[k]);
+    pred.extra[key + "vp_amplitude_mm_s"] = 2.0 * std::abs(h.fundamental[k]) / M * 1e3;
+    pred.extra[key + "vp_mean_abs_mm_s"] = h.mean_abs[k] / M * 1e3;
+    double lag = phase0 - std::arg(h.fundamental[k]);
     lag = std::remainder(lag, 2.0 * units::pi);
     pred.extra[key + "lag_deg"] = units::rad_to_deg(lag);
     pred.extra[key + "lag_ms"] = lag / w * 1e3;
   }
-  pred.extra["layers"] = n_;
-  pred.extra["events"] = static_cast<double>(events_);
-  pred.extra["cvode_steps"] = static_cast<double>(cvode_.steps_taken());
-  if (o_.record_trajectory) {
-    pred.trajectory.columns = {"time_s", "trough_x_mm", "trough_v_mm_s"};
-    for (int k = 0; k < n_; ++k)
-      pred.trajectory.columns.push_back("layer" + std::to_string(k + 1) + "_vp_mm_s");
-    for (int k = 0; k < n_; ++k)
-      pred.trajectory.columns.push_back("layer" + std::to_string(k + 1) + "_v_lab_mm_s");
-    for (auto& row : rows)
-      for (int k = 0; k < n_; ++k) {
-        row[3 + k] += mean_shift[k] * 1e3;
-        row[3 + n_ + k] += mean_shift[k] * 1e3;
-      }
-    pred.trajectory.rows = std::move(rows);
-  }
-  return pred;
+}
+
+// The rows were recorded on the chains' own velocities; each layer's is shifted by the change
+// of its mean (grip, film, throw) so that the trajectory agrees with the reported v_c.
+void LayeredSimulation::fill_trajectory(Prediction& pred, std::vector<std::vector<double>> rows,
+                                        const std::vector<double>& mean_shift) const {
+  pred.trajectory.columns = {"time_s", "trough_x_mm", "trough_v_mm_s"};
+  for (int k = 0; k < n_; ++k)
+    pred.trajectory.columns.push_back("layer" + std::to_string(k + 1) + "_vp_mm_s");
+  for (int k = 0; k < n_; ++k)
+    pred.trajectory.columns.push_back("layer" + std::to_string(k + 1) + "_v_lab_mm_s");
+  for (auto& row : rows)
+    for (int k = 0; k < n_; ++k) {
+      row[3 + k] += mean_shift[k] * 1e3;
+      row[3 + n_ + k] += mean_shift[k] * 1e3;
+    }
+  pred.trajectory.rows = std::move(rows);
 }
 
 }  // namespace
