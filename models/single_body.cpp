@@ -51,6 +51,14 @@ Prediction SingleBodyModel::predict(const Scenario& s, const ParameterValues& va
 
 namespace {
 
+// The body's state at a period end; two equal marks make a periodic orbit.
+struct PeriodMark {
+  BodyMode mode;
+  int piece;
+  double phase_x;  // position within the fin period
+  double vx, vz;
+};
+
 // Drives the fin body alone with CVODE: one phase per body mode, restarted at every event.
 class Simulation {
  public:
@@ -100,6 +108,24 @@ class Simulation {
   }
   Eigen::Vector2d velocity() const { return body_.velocity(); }
 
+  // What the run gathers period by period for the answer.
+  struct History {
+    std::vector<double> stick_time;
+    std::vector<long> valley;  // fin period index of the body at each period end
+    std::vector<PeriodMark> marks;
+    std::deque<std::vector<std::vector<double>>> samples;
+  };
+  double fin_pitch() const {
+    const FinProfile& fins = scenario_.trough.fins;
+    return fins.is_smooth() ? 0.0 : fins.pitch_m();
+  }
+  long valley_of(double x) const { return fin_pitch() > 0.0 ? scenario_.trough.fins.period_index(x) : 0L; }
+  PeriodMark mark() const;
+  bool same_mark(const PeriodMark& a, const PeriodMark& b) const;
+  bool confined_since(const std::vector<long>& valley, int begin) const;
+  double run_period(int n, History& h);
+  Prediction summarize(const SteadyStateDetector& detector, History& h) const;
+
   const Scenario& scenario_;
   const Drive& drive_;
   PredictOptions options_;
@@ -109,87 +135,91 @@ class Simulation {
   double t_ = 0.0;
 };
 
-struct PeriodMark {
-  BodyMode mode;
-  int piece;
-  double phase_x;  // position within the fin period
-  double vx, vz;
-};
+PeriodMark Simulation::mark() const {
+  const double pitch = fin_pitch();
+  const Eigen::Vector2d p = position(), v = velocity();
+  const BodyMode mode = body_.mode();
+  PeriodMark m{mode, mode == BodyMode::Flight ? -1 : static_cast<int>(body_.piece()), 0.0, v.x(), v.y()};
+  if (pitch > 0.0) m.phase_x = p.x() - pitch * std::floor(p.x() / pitch);
+  return m;
+}
+
+bool Simulation::same_mark(const PeriodMark& a, const PeriodMark& b) const {
+  const double pitch = fin_pitch();
+  // Ten times the integration tolerances: tighter would miss orbits that are periodic to
+  // the solver's accuracy, looser would stop inside a decaying transient.
+  const double xt = 10.0 * options_.absolute_tolerance_scale * drive_.amplitude_m();
+  const double vt = 10.0 * options_.absolute_tolerance_scale * v_scale_;
+  double dx = std::abs(a.phase_x - b.phase_x);
+  if (pitch > 0.0) dx = std::min(dx, pitch - dx);
+  return a.mode == b.mode && dx < xt && std::abs(a.vx - b.vx) < vt && std::abs(a.vz - b.vz) < vt;
+}
+
+// Whether the body has stayed in one valley since period end begin (never on smooth floors).
+bool Simulation::confined_since(const std::vector<long>& valley, int begin) const {
+  const auto [lo, hi] = std::minmax_element(valley.begin() + begin, valley.end());
+  return fin_pitch() > 0.0 && *lo == *hi;
+}
+
+// Period n, one internal step at a time: the trajectory is read off CVODE's interpolant between
+// steps, so recording it leaves the computation exactly as it is without it. Returns the
+// period's displacement; its stick time, valley, samples and end mark go to h.
+double Simulation::run_period(int n, History& h) {
+  const double T = drive_.period_s();
+  const double dt_sample = T / options_.samples_per_period;
+  const double t_end = (n + 1) * T;
+  const double x0 = position().x();
+  double stuck = 0.0;
+  std::vector<std::vector<double>> period_samples;
+  int sample_index = 0;
+  double next_sample = n * T;
+  while (t_ < t_end) {
+    const double t_before = t_;
+    const bool at_rest_before = body_.at_rest();
+    const CvodeIntegrator::Step step = cvode_.advance_one_step(t_end, body_.state());
+    if (at_rest_before) stuck += step.t - t_before;
+    if (options_.record_trajectory) {
+      for (; next_sample <= step.t; next_sample = n * T + (++sample_index) * dt_sample) {
+        if (sample_index >= options_.samples_per_period) break;
+        period_samples.push_back(sample_row(next_sample, step.t));
+      }
+    }
+    t_ = step.t;
+    if (step.root) handle_roots(step);
+  }
+  const double moved = position().x() - x0;
+  h.stick_time.push_back(stuck);
+  h.valley.push_back(valley_of(position().x()));
+  if (options_.record_trajectory) {
+    h.samples.push_back(std::move(period_samples));
+    while (static_cast<int>(h.samples.size()) > options_.trajectory_periods) h.samples.pop_front();
+  }
+  h.marks.push_back(mark());
+  return moved;
+}
 
 Prediction Simulation::run() {
-  const double T = drive_.period_s();
-  const FinProfile& fins = scenario_.trough.fins;
-  const double pitch = fins.is_smooth() ? 0.0 : fins.pitch_m();
-  SteadyStateDetector detector(options_, T);
-  std::vector<double> stick_time;
-  std::vector<long> valley;          // fin period index of the body at each period end
-  std::vector<PeriodMark> marks;
-  std::deque<std::vector<std::vector<double>>> samples;
-  const double dt_sample = T / options_.samples_per_period;
-
-  auto mark = [&]() {
-    const Eigen::Vector2d p = position(), v = velocity();
-    const BodyMode mode = body_.mode();
-    PeriodMark m{mode, mode == BodyMode::Flight ? -1 : static_cast<int>(body_.piece()), 0.0, v.x(), v.y()};
-    if (pitch > 0.0) m.phase_x = p.x() - pitch * std::floor(p.x() / pitch);
-    return m;
-  };
-  auto same = [&](const PeriodMark& a, const PeriodMark& b) {
-    // Ten times the integration tolerances: tighter would miss orbits that are periodic to
-    // the solver's accuracy, looser would stop inside a decaying transient.
-    const double xt = 10.0 * options_.absolute_tolerance_scale * drive_.amplitude_m();
-    const double vt = 10.0 * options_.absolute_tolerance_scale * v_scale_;
-    double dx = std::abs(a.phase_x - b.phase_x);
-    if (pitch > 0.0) dx = std::min(dx, pitch - dx);
-    return a.mode == b.mode && dx < xt && std::abs(a.vx - b.vx) < vt && std::abs(a.vz - b.vz) < vt;
-  };
-  auto valley_of = [&](double x) { return pitch > 0.0 ? fins.period_index(x) : 0L; };
-
-  marks.push_back(mark());
-  valley.push_back(valley_of(position().x()));
+  SteadyStateDetector detector(options_, drive_.period_s());
+  History h;
+  h.marks.push_back(mark());
+  h.valley.push_back(valley_of(position().x()));
   for (int n = 0;; ++n) {
-    const double t_end = (n + 1) * T;
-    const double x0 = position().x();
-    double stuck = 0.0;
-    std::vector<std::vector<double>> period_samples;
-    int sample_index = 0;
-    double next_sample = n * T;
-    // One internal step at a time: the trajectory is read off CVODE's interpolant between
-    // steps, so recording it leaves the computation exactly as it is without it.
-    while (t_ < t_end) {
-      const double t_before = t_;
-      const bool at_rest_before = body_.at_rest();
-      const CvodeIntegrator::Step step = cvode_.advance_one_step(t_end, body_.state());
-      if (at_rest_before) stuck += step.t - t_before;
-      if (options_.record_trajectory) {
-        for (; next_sample <= step.t; next_sample = n * T + (++sample_index) * dt_sample) {
-          if (sample_index >= options_.samples_per_period) break;
-          period_samples.push_back(sample_row(next_sample, step.t));
-        }
-      }
-      t_ = step.t;
-      if (step.root) handle_roots(step);
-    }
-    const double moved = position().x() - x0;
-    stick_time.push_back(stuck);
-    valley.push_back(valley_of(position().x()));
-    if (options_.record_trajectory) {
-      samples.push_back(std::move(period_samples));
-      while (static_cast<int>(samples.size()) > options_.trajectory_periods) samples.pop_front();
-    }
-    marks.push_back(mark());
+    const double moved = run_period(n, h);
     const int done = n + 1;
     // A body that has not left its valley over the whole measured window is reported as v_c =
     // 0 with no error (below): that answer already meets the goal, so it stops there rather
     // than average its rocking to the cap.
     const bool stop = detector.add_period(
-        moved, [&](int m) { return same(marks[done], marks[done - m]); },
-        [&](int begin) {
-          const auto [lo, hi] = std::minmax_element(valley.begin() + begin, valley.end());
-          return pitch > 0.0 && *lo == *hi;
-        });
+        moved, [&](int m) { return same_mark(h.marks[done], h.marks[done - m]); },
+        [&](int begin) { return confined_since(h.valley, begin); });
     if (stop) break;
   }
+  return summarize(detector, h);
+}
+
+Prediction Simulation::summarize(const SteadyStateDetector& detector, History& h) const {
+  const double T = drive_.period_s();
+  const double pitch = fin_pitch();
   const int periods = detector.periods();
   const SteadyWindow w = detector.window();
   const int begin = w.begin;
@@ -199,24 +229,23 @@ Prediction Simulation::run() {
   pred.steady = detector.steady();
   pred.steady_period_multiple = multiple;
   double stuck = 0.0;
-  for (int i = begin; i < periods; ++i) stuck += stick_time[i];
+  for (int i = begin; i < periods; ++i) stuck += h.stick_time[i];
   // The step durations add up to the window only to rounding: 1 + 1e-16 is still "always".
   pred.stick_fraction = std::min(1.0, stuck / ((periods - begin) * T));
   // A body that never left its valley has no long-run velocity, however it rocks inside it.
-  const auto [lo, hi] = std::minmax_element(valley.begin() + begin, valley.end());
-  pred.confined = pitch > 0.0 && *lo == *hi;
+  pred.confined = confined_since(h.valley, begin);
   pred.conveying_velocity_m_s = pred.confined ? 0.0 : w.mean_m / T;
   pred.period_spread_m_s = w.spread_m / T;
   pred.standard_error_m_s = pred.confined ? 0.0 : w.standard_error_m / T;
   pred.tips_crossed_per_period =
-      pitch > 0.0 ? static_cast<double>(valley.back() - valley[begin]) / (periods - begin) : 0.0;
+      pitch > 0.0 ? static_cast<double>(h.valley.back() - h.valley[begin]) / (periods - begin) : 0.0;
   pred.vibration_strength = vibration_strength(scenario_);
   pred.state = classify_flow(pred.conveying_velocity_m_s);
   pred.conveying_rate_per_s = conveying_rate_per_s(pred.conveying_velocity_m_s, scenario_);
   if (options_.record_trajectory) {
     pred.trajectory.columns = {"time_s", "trough_x_mm", "trough_v_mm_s", "body_x_mm", "body_z_mm",
                                "body_vx_mm_s", "body_vz_mm_s", "mode"};
-    for (auto& per : samples)
+    for (auto& per : h.samples)
       for (auto& row : per) pred.trajectory.rows.push_back(std::move(row));
   }
   pred.extra["events"] = static_cast<double>(body_.events());
