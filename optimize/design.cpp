@@ -268,8 +268,9 @@ void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range
   p.within = range;
 }
 
-void validate_design(const DesignProblem& p) {
-  if (!p.model) throw InputError("optimize: no model");
+namespace {
+
+void validate_constraints(const DesignProblem& p) {
   const DesignConstraints& c = p.constraints;
   require_positive("constraints.max_gamma", c.max_gamma);
   require_positive("constraints.max_amplitude_mm", c.max_amplitude_mm);
@@ -285,6 +286,10 @@ void validate_design(const DesignProblem& p) {
   if (c.min_frequency_hz > c.max_frequency_hz)
     throw InputError("infeasible: constraints.min_frequency_hz = " + number(c.min_frequency_hz) +
                      " is above constraints.max_frequency_hz = " + number(c.max_frequency_hz));
+}
+
+// Names, bounds and fixed values of the variables; at least one must be left free.
+void validate_variables(const DesignProblem& p) {
   int free = 0;
   for (const auto& v : p.variables) {
     if (!is_design_variable(v.name) || v.name == "gravity_m_s2")
@@ -308,7 +313,12 @@ void validate_design(const DesignProblem& p) {
       if (&w != &v && w.name == v.name) throw InputError("variable " + v.name + " given twice");
   }
   if (free == 0) throw InputError("optimize: no free variable (all fixed)");
-  // Each hardware constraint must be reachable within the bounds of the variable it limits.
+}
+
+// Each hardware constraint must be reachable within the bounds of the variable it limits, so
+// that an impossible problem is named before any model runs.
+void check_constraints_reachable(const DesignProblem& p) {
+  const DesignConstraints& c = p.constraints;
   auto [a_lo, a_hi] = range_of(p, "amplitude_mm");
   auto [f_lo, f_hi] = range_of(p, "frequency_hz");
   auto [t_lo, t_hi] = range_of(p, "incline_deg");
@@ -350,6 +360,15 @@ void validate_design(const DesignProblem& p) {
   }
 }
 
+}  // namespace
+
+void validate_design(const DesignProblem& p) {
+  if (!p.model) throw InputError("optimize: no model");
+  validate_constraints(p);
+  validate_variables(p);
+  check_constraints_reachable(p);
+}
+
 double evaluate_design(const DesignProblem& p, const std::map<std::string, double>& values,
                        Prediction* nominal, Scenario* scenario, std::optional<VelocityEstimate>* estimate) {
   const Evaluated e = evaluate(p, values);
@@ -359,23 +378,40 @@ double evaluate_design(const DesignProblem& p, const std::map<std::string, doubl
   return e.objective;
 }
 
-DesignResult optimize_design(const DesignProblem& p, const SearchSettings& settings) {
-  validate_design(p);
-  DesignResult r;
-  std::map<std::string, double> fixed;
+namespace {
+
+// The values of the variables at free-variable coordinates x (fixed ones as given).
+std::map<std::string, double> values_at(const std::vector<std::string>& names,
+                                        const std::map<std::string, double>& fixed,
+                                        const std::vector<double>& x) {
+  std::map<std::string, double> values = fixed;
+  for (size_t i = 0; i < names.size(); ++i) values[names[i]] = x[i];
+  return values;
+}
+
+// The search box of the free variables, started at the scenario's values clamped into it;
+// their names go to names and the fixed variables' values to fixed.
+SearchProblem free_variable_box(const DesignProblem& p, std::vector<std::string>& names,
+                                std::map<std::string, double>& fixed) {
   SearchProblem sp;
   for (const auto& v : p.variables) {
     if (v.fixed) {
       fixed[v.name] = *v.fixed;
       continue;
     }
-    r.free_variables.push_back(v.name);
+    names.push_back(v.name);
     sp.lower.push_back(v.lower);
     sp.upper.push_back(v.upper);
     sp.start.push_back(std::clamp(get_design_variable(p.base, v.name), v.lower, v.upper));
   }
-  const auto names = r.free_variables;
-  const std::uint64_t id = new_search_id();
+  return sp;
+}
+
+// The objective and the constraints read the one cached evaluation of their point (search id),
+// so NLopt's calls at the same x run the models once.
+void add_objective_and_constraints(SearchProblem& sp, const DesignProblem& p,
+                                   const std::vector<std::string>& names,
+                                   const std::map<std::string, double>& fixed, std::uint64_t id) {
   sp.objective = [&p, names, fixed, id](const std::vector<double>& x) {
     return cached_evaluate(id, p, names, fixed, x).objective;
   };
@@ -400,22 +436,25 @@ DesignResult optimize_design(const DesignProblem& p, const SearchSettings& setti
            return 1.0 - v / stationary_velocity_m_s;
          }});
   }
-  r.search = run_search(sp, settings);
-  r.feasible = r.search.feasible;
+}
 
-  // Noise: event-driven models give staircase and, where the body bounces chaotically, noisy
-  // objectives. The best few distinct feasible candidates are evaluated again with the model
-  // tolerances halved (an independent realisation of any chaotic motion) and ranked by the
-  // worse of the two values, so the reported optimum is not a lucky draw.
+// Noise: event-driven models give staircase and, where the body bounces chaotically, noisy
+// objectives. The best few distinct feasible candidates are evaluated again with the model
+// tolerances halved (an independent realisation of any chaotic motion) and ranked by the
+// worse of the two values, so the reported optimum is not a lucky draw. Returns the chosen x
+// (the search's own when no candidate is feasible); noise_check gets its objective change.
+std::vector<double> noise_checked_optimum(const DesignProblem& p, const SearchResult& search,
+                                          const std::vector<std::string>& names,
+                                          const std::map<std::string, double>& fixed, double& noise_check) {
   DesignProblem finer = p;
   finer.predict.relative_tolerance *= 0.5;
   finer.predict.absolute_tolerance_scale *= 0.5;
   std::vector<const Evaluation*> ranked;
-  for (const auto& e : r.search.history)
+  for (const auto& e : search.history)
     if (e.worst_constraint <= 0.0) ranked.push_back(&e);
   std::sort(ranked.begin(), ranked.end(),
             [](const Evaluation* a, const Evaluation* b) { return a->objective > b->objective; });
-  std::vector<double> chosen = r.search.x;
+  std::vector<double> chosen = search.x;
   double chosen_score = -std::numeric_limits<double>::infinity();
   int checked = 0;
   for (size_t i = 0; i < ranked.size() && checked < 8; ++i) {
@@ -423,41 +462,64 @@ DesignResult optimize_design(const DesignProblem& p, const SearchSettings& setti
     for (size_t j = 0; j < i && !duplicate; ++j) duplicate = ranked[j]->x == ranked[i]->x;
     if (duplicate) continue;
     ++checked;
-    std::map<std::string, double> values = fixed;
-    for (size_t k = 0; k < names.size(); ++k) values[names[k]] = ranked[i]->x[k];
-    const double again = evaluate_design(finer, values);
+    const double again = evaluate_design(finer, values_at(names, fixed, ranked[i]->x));
     const double score = std::min(ranked[i]->objective, again);
     if (score > chosen_score) {
       chosen_score = score;
       chosen = ranked[i]->x;
-      r.noise_check = std::abs(again - ranked[i]->objective);
+      noise_check = std::abs(again - ranked[i]->objective);
     }
   }
+  return chosen;
+}
+
+DesignPoint design_point(const DesignProblem& p, const std::vector<std::string>& names,
+                         const std::map<std::string, double>& fixed, const std::vector<double>& x) {
+  DesignPoint d;
+  d.values = values_at(names, fixed, x);
+  d.objective = evaluate_design(p, d.values, &d.prediction, &d.scenario, &d.estimate);
+  return d;
+}
+
+// Sensitivity: central differences over 1% of each free variable's range, inside the box.
+std::map<std::string, double> sensitivity_at(const DesignProblem& p, const SearchProblem& sp,
+                                             const std::vector<std::string>& names,
+                                             const std::map<std::string, double>& fixed,
+                                             const std::vector<double>& x) {
+  std::map<std::string, double> sensitivity;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const double h = 0.01 * (sp.upper[i] - sp.lower[i]);
+    std::vector<double> lo = x, hi = x;
+    lo[i] = std::max(sp.lower[i], lo[i] - h);
+    hi[i] = std::min(sp.upper[i], hi[i] + h);
+    sensitivity[names[i]] = (design_point(p, names, fixed, hi).objective -
+                             design_point(p, names, fixed, lo).objective) /
+                            (hi[i] - lo[i]);
+  }
+  return sensitivity;
+}
+
+}  // namespace
+
+DesignResult optimize_design(const DesignProblem& p, const SearchSettings& settings) {
+  validate_design(p);
+  DesignResult r;
+  std::map<std::string, double> fixed;
+  SearchProblem sp = free_variable_box(p, r.free_variables, fixed);
+  const auto names = r.free_variables;
+  add_objective_and_constraints(sp, p, names, fixed, new_search_id());
+  r.search = run_search(sp, settings);
+  r.feasible = r.search.feasible;
+  const std::vector<double> chosen = noise_checked_optimum(p, r.search, names, fixed, r.noise_check);
   r.search.x = chosen;
   r.active_constraints.clear();
   for (const auto& [name, g] : sp.constraints)
     if (g(chosen) > -1e-3) r.active_constraints.push_back(name);
-
-  auto point = [&](const std::vector<double>& x) {
-    DesignPoint d;
-    d.values = fixed;
-    for (size_t i = 0; i < names.size(); ++i) d.values[names[i]] = x[i];
-    d.objective = evaluate_design(p, d.values, &d.prediction, &d.scenario, &d.estimate);
-    return d;
-  };
-  r.optimum = point(r.search.x);
-  r.baseline = point(sp.start);
+  r.optimum = design_point(p, names, fixed, r.search.x);
+  r.baseline = design_point(p, names, fixed, sp.start);
   for (const auto& v : p.variables)
     if (!r.baseline.values.count(v.name)) r.baseline.values[v.name] = get_design_variable(p.base, v.name);
-
-  // Sensitivity: central differences over 1% of each free variable's range, inside the box.
-  for (size_t i = 0; i < names.size(); ++i) {
-    const double h = 0.01 * (sp.upper[i] - sp.lower[i]);
-    std::vector<double> lo = r.search.x, hi = r.search.x;
-    lo[i] = std::max(sp.lower[i], lo[i] - h);
-    hi[i] = std::min(sp.upper[i], hi[i] + h);
-    r.sensitivity[names[i]] = (point(hi).objective - point(lo).objective) / (hi[i] - lo[i]);
-  }
+  r.sensitivity = sensitivity_at(p, sp, names, fixed, r.search.x);
   return r;
 }
 
