@@ -32,46 +32,47 @@ Eigen::MatrixXd jacobian(const FitProblem& p, const FitResult& r, int threads) {
   return J;
 }
 
-}  // namespace
-
-FitReport analyse_fit(const FitProblem& p, const FitResult& r, const FitSettings& settings) {
-  FitReport rep;
-  const auto slots = residual_layout(p.points);
-  for (const auto& s : slots) (s.kind == ResidualKind::Velocity ? rep.velocity_residuals : rep.state_residuals)++;
-  const size_t n = r.u.size();
-  const Eigen::MatrixXd J = jacobian(p, r, settings.threads);
-
-  // Degrees of freedom from the velocity residuals: a satisfied state residual carries no
-  // information about the parameters' scatter.
-  const int dof = rep.velocity_residuals - static_cast<int>(n);
-  rep.residual_variance = dof > 0 ? r.cost / dof : nan;
-
-  // The identifiable subset: drop, one at a time, the parameter that dominates the flattest
-  // direction of the column-normalised J^T J until the rest is well conditioned, so one
-  // parameter the data do not see (a locked chain's friction, a bound) leaves the others'
-  // standard errors intact.
+// The parameters the data identify: J's kept columns and (J^T J)^-1 over them.
+struct Identified {
   std::vector<Eigen::Index> kept;
+  Eigen::MatrixXd Jk, inv;
+};
+
+// The identifiable subset: drop, one at a time, the parameter that dominates the flattest
+// direction of the column-normalised J^T J until the rest is well conditioned, so one
+// parameter the data do not see (a locked chain's friction, a bound) leaves the others'
+// standard errors intact.
+Identified identifiable_subset(const Eigen::MatrixXd& J, size_t n) {
+  Identified id;
+  std::vector<Eigen::Index>& kept = id.kept;
   for (size_t a = 0; a < n; ++a)
     if (J.col(a).norm() > 0.0) kept.push_back(static_cast<Eigen::Index>(a));
-  Eigen::MatrixXd Jk, inv;  // J's kept columns and (J^T J)^-1 over them
   while (!kept.empty()) {
-    Jk.resize(J.rows(), static_cast<Eigen::Index>(kept.size()));
-    for (size_t c = 0; c < kept.size(); ++c) Jk.col(c) = J.col(kept[c]);
-    const Eigen::VectorXd scale = Jk.colwise().norm().transpose();
-    const Eigen::MatrixXd Jn = Jk * scale.cwiseInverse().asDiagonal();
+    id.Jk.resize(J.rows(), static_cast<Eigen::Index>(kept.size()));
+    for (size_t c = 0; c < kept.size(); ++c) id.Jk.col(c) = J.col(kept[c]);
+    const Eigen::VectorXd scale = id.Jk.colwise().norm().transpose();
+    const Eigen::MatrixXd Jn = id.Jk * scale.cwiseInverse().asDiagonal();
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Jn.transpose() * Jn);
     if (eig.eigenvalues().minCoeff() > 1e-10 * eig.eigenvalues().maxCoeff()) {
-      inv = (Jk.transpose() * Jk).inverse();
+      id.inv = (id.Jk.transpose() * id.Jk).inverse();
       break;
     }
     Eigen::Index worst = 0;
     eig.eigenvectors().col(0).cwiseAbs().maxCoeff(&worst);
     kept.erase(kept.begin() + worst);
   }
+  return id;
+}
+
+// Estimates with standard errors, and correlations, of the identified parameters; the others
+// are named unidentifiable and get NaN.
+void report_estimates(const FitProblem& p, const FitResult& r, const Identified& id, FitReport& rep) {
+  const size_t n = r.u.size();
+  const std::vector<Eigen::Index>& kept = id.kept;
   Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(n, n, nan);
   for (size_t a = 0; a < kept.size(); ++a)
     for (size_t b = 0; b < kept.size(); ++b)
-      cov(kept[a], kept[b]) = rep.residual_variance * inv(a, b);
+      cov(kept[a], kept[b]) = rep.residual_variance * id.inv(a, b);
   rep.correlation = Eigen::MatrixXd::Constant(n, n, nan);
   for (size_t a = 0; a < n; ++a) {
     const FreeSpec& f = p.space.free[a];
@@ -84,14 +85,19 @@ FitReport analyse_fit(const FitProblem& p, const FitResult& r, const FitSettings
       if (identified && std::isfinite(cov(b, b)))
         rep.correlation(a, b) = cov(a, b) / std::sqrt(cov(a, a) * cov(b, b));
   }
+}
 
-  // Hat-matrix diagonal for the PRESS leave-one-out errors.
+// Hat-matrix diagonal for the PRESS leave-one-out errors.
+Eigen::VectorXd hat_diagonal(const Eigen::MatrixXd& J, const Identified& id) {
   Eigen::VectorXd hat = Eigen::VectorXd::Constant(J.rows(), nan);
-  if (!kept.empty())
-    for (Eigen::Index i = 0; i < J.rows(); ++i) hat(i) = Jk.row(i) * inv * Jk.row(i).transpose();
+  if (!id.kept.empty())
+    for (Eigen::Index i = 0; i < J.rows(); ++i) hat(i) = id.Jk.row(i) * id.inv * id.Jk.row(i).transpose();
+  return hat;
+}
 
-  double ss_res = 0.0, ss_tot = 0.0, wsum = 0.0, wmean = 0.0, sq = 0.0, loo_sq = 0.0;
-  int loo_count = 0;
+// The weighted mean of the observed velocities, the reference of R^2.
+double weighted_mean_velocity(const FitProblem& p) {
+  double wsum = 0.0, wmean = 0.0;
   for (size_t i = 0; i < p.points.size(); ++i) {
     const DataPoint& d = p.points[i];
     if (!d.velocity_m_s) continue;
@@ -100,6 +106,15 @@ FitReport analyse_fit(const FitProblem& p, const FitResult& r, const FitSettings
     wmean += w * *d.velocity_m_s;
   }
   if (wsum > 0.0) wmean /= wsum;
+  return wmean;
+}
+
+// One row per point (observed and model v_c, leave-one-out error, state agreement) and the
+// goodness of fit over them: R^2, RMS and leave-one-out RMS errors.
+void report_points(const FitProblem& p, const FitResult& r, const Eigen::VectorXd& hat, FitReport& rep) {
+  const double wmean = weighted_mean_velocity(p);
+  double ss_res = 0.0, ss_tot = 0.0, sq = 0.0, loo_sq = 0.0;
+  int loo_count = 0;
   for (size_t i = 0, slot = 0; i < p.points.size(); ++i) {
     const DataPoint& d = p.points[i];
     PointRow row{d.id, d.source, d.velocity_m_s.has_value(), nan, nan,
@@ -131,6 +146,25 @@ FitReport analyse_fit(const FitProblem& p, const FitResult& r, const FitSettings
   rep.r_squared = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : nan;
   rep.rms_error_m_s = rep.velocity_residuals ? std::sqrt(sq / rep.velocity_residuals) : nan;
   rep.loo_rms_error_m_s = loo_count ? std::sqrt(loo_sq / loo_count) : nan;
+}
+
+}  // namespace
+
+FitReport analyse_fit(const FitProblem& p, const FitResult& r, const FitSettings& settings) {
+  FitReport rep;
+  const auto slots = residual_layout(p.points);
+  for (const auto& s : slots) (s.kind == ResidualKind::Velocity ? rep.velocity_residuals : rep.state_residuals)++;
+  const size_t n = r.u.size();
+  const Eigen::MatrixXd J = jacobian(p, r, settings.threads);
+
+  // Degrees of freedom from the velocity residuals: a satisfied state residual carries no
+  // information about the parameters' scatter.
+  const int dof = rep.velocity_residuals - static_cast<int>(n);
+  rep.residual_variance = dof > 0 ? r.cost / dof : nan;
+
+  const Identified id = identifiable_subset(J, n);
+  report_estimates(p, r, id, rep);
+  report_points(p, r, hat_diagonal(J, id), rep);
   return rep;
 }
 
