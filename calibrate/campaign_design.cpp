@@ -81,10 +81,8 @@ std::string point_id(const std::string& group, size_t i, size_t n) {
 
 namespace {
 
-CampaignDesign read_campaign_checked(const std::string& path) {
-  const toml::value root = parse_toml_file(path);
-  CampaignDesign c;
-  c.path = path;
+// The campaign's own keys: its name, base scenario, seed and DEM settings.
+void read_campaign_header(const toml::value& root, const std::string& path, CampaignDesign& c) {
   static const std::set<std::string> top_keys = {"name", "base_scenario", "seed", "dem", "defaults", "group"};
   for (const auto& [k, v] : root.as_table())
     if (!top_keys.count(k)) throw InputError(path + " " + k + ": unknown key; known: name, base_scenario, seed, dem, defaults, group");
@@ -104,68 +102,94 @@ CampaignDesign read_campaign_checked(const std::string& path) {
   c.run.quiet = true;
   c.run.checkpoint_interval_s = 0.02;
   if (root.contains("dem")) read_dem_table(TomlTable(root.at("dem"), path, "dem"), c.settings, c.run);
+}
+
+// A group's latin_hypercube points over its ranges, drawn with the group's seed or else the
+// campaign's.
+std::vector<nlohmann::json> latin_hypercube_points(const toml::value& g, const std::string& where,
+                                                   std::uint64_t campaign_seed) {
+  const auto n = toml::find<toml::integer>(g, "latin_hypercube");
+  if (n < 1 || n > 10000) throw_bad_field(where + " latin_hypercube", static_cast<double>(n), "must be in [1, 10000]");
+  if (!g.contains("ranges") || !g.at("ranges").is_table() || g.at("ranges").as_table().empty())
+    throw InputError(where + ": latin_hypercube needs ranges = {NAME = [lower, upper], ...}");
+  std::vector<std::string> vars;
+  std::vector<std::pair<double, double>> ranges;
+  for (const auto& [k, v] : g.at("ranges").as_table()) {
+    if (!is_override_name(k) || k == "smooth_floor" || k == "particle_count")
+      throw InputError(where + " ranges " + k + ": not a continuous variable");
+    const auto r = toml::get<std::vector<double>>(v);
+    if (r.size() != 2 || !(r[0] < r[1])) throw InputError(where + " ranges " + k + ": must be [lower, upper] with lower < upper");
+    vars.push_back(k);
+    ranges.push_back({r[0], r[1]});
+  }
+  const std::uint64_t seed = g.contains("seed") ? static_cast<std::uint64_t>(toml::find<toml::integer>(g, "seed")) : campaign_seed;
+  std::vector<nlohmann::json> points;
+  for (const auto& sample : latin_hypercube(static_cast<int>(n), ranges, seed)) {
+    nlohmann::json p = nlohmann::json::object();
+    for (size_t k = 0; k < vars.size(); ++k) p[vars[k]] = std::round(sample[k] * 1e6) / 1e6;
+    points.push_back(p);
+  }
+  return points;
+}
+
+// A group's own overrides per point: its listed points, then its latin hypercube.
+std::vector<nlohmann::json> group_points(const toml::value& g, const std::string& where, std::uint64_t campaign_seed) {
+  std::vector<nlohmann::json> own;
+  if (g.contains("points")) {
+    if (!g.at("points").is_array()) throw InputError(where + " points: must be an array of tables");
+    for (const auto& p : g.at("points").as_array()) own.push_back(override_table(p, where + " points"));
+  }
+  if (g.contains("latin_hypercube"))
+    for (const auto& p : latin_hypercube_points(g, where, campaign_seed)) own.push_back(p);
+  if (own.empty()) throw InputError(where + ": no points (give points or latin_hypercube)");
+  return own;
+}
+
+// One [[group]]: its points, each with the defaults, the group's fixed values and its own
+// overrides applied to the base scenario, checked against the DEM settings as they are added.
+void read_group(const toml::value& g, const std::string& path, const nlohmann::json& defaults,
+                std::set<std::string>& names, CampaignDesign& c) {
+  const std::string gname = g.contains("name") ? toml::find<std::string>(g, "name") : "";
+  const std::string where = path + " [[group]] " + (gname.empty() ? "(no name)" : gname);
+  if (gname.empty()) throw InputError(where + ": name missing");
+  if (!names.insert(gname).second) throw InputError(where + ": name used twice");
+  static const std::set<std::string> group_keys = {"name", "role", "points", "latin_hypercube", "ranges", "fixed", "seed"};
+  for (const auto& [k, v] : g.as_table())
+    if (!group_keys.count(k)) throw InputError(where + " " + k + ": unknown key; known: name, role, points, latin_hypercube, ranges, fixed, seed");
+  const std::string role = g.contains("role") ? toml::find<std::string>(g, "role") : "fit";
+  if (role != "fit" && role != "verify") throw InputError(where + " role = \"" + role + "\": must be \"fit\" or \"verify\"");
+  nlohmann::json fixed = defaults;
+  if (g.contains("fixed")) fixed.update(override_table(g.at("fixed"), where + " fixed"));
+
+  const std::vector<nlohmann::json> own = group_points(g, where, c.run.seed);
+  for (size_t i = 0; i < own.size(); ++i) {
+    CampaignPoint p;
+    p.id = point_id(gname, i, own.size());
+    p.role = role == "fit" ? Role::Fit : Role::Verify;
+    p.overrides = fixed;
+    p.overrides.update(own[i]);
+    p.scenario = apply_overrides(c.base, p.overrides, where + " point " + p.id);
+    try {
+      dem::validate(c.settings, p.scenario);
+    } catch (const InputError& e) {
+      throw InputError(path + " point " + p.id + ": " + e.what());
+    }
+    c.points.push_back(std::move(p));
+  }
+}
+
+CampaignDesign read_campaign_checked(const std::string& path) {
+  const toml::value root = parse_toml_file(path);
+  CampaignDesign c;
+  c.path = path;
+  read_campaign_header(root, path, c);
   const nlohmann::json defaults = root.contains("defaults") ? override_table(root.at("defaults"), path + " [defaults]")
                                                             : nlohmann::json::object();
   if (!root.contains("group") || !root.at("group").is_array() || root.at("group").as_array().empty())
     throw InputError(path + ": the design is empty: give at least one [[group]] of points");
 
   std::set<std::string> names;
-  for (const auto& g : root.at("group").as_array()) {
-    const std::string gname = g.contains("name") ? toml::find<std::string>(g, "name") : "";
-    const std::string where = path + " [[group]] " + (gname.empty() ? "(no name)" : gname);
-    if (gname.empty()) throw InputError(where + ": name missing");
-    if (!names.insert(gname).second) throw InputError(where + ": name used twice");
-    static const std::set<std::string> group_keys = {"name", "role", "points", "latin_hypercube", "ranges", "fixed", "seed"};
-    for (const auto& [k, v] : g.as_table())
-      if (!group_keys.count(k)) throw InputError(where + " " + k + ": unknown key; known: name, role, points, latin_hypercube, ranges, fixed, seed");
-    const std::string role = g.contains("role") ? toml::find<std::string>(g, "role") : "fit";
-    if (role != "fit" && role != "verify") throw InputError(where + " role = \"" + role + "\": must be \"fit\" or \"verify\"");
-    nlohmann::json fixed = defaults;
-    if (g.contains("fixed")) fixed.update(override_table(g.at("fixed"), where + " fixed"));
-
-    std::vector<nlohmann::json> own;
-    if (g.contains("points")) {
-      if (!g.at("points").is_array()) throw InputError(where + " points: must be an array of tables");
-      for (const auto& p : g.at("points").as_array()) own.push_back(override_table(p, where + " points"));
-    }
-    if (g.contains("latin_hypercube")) {
-      const auto n = toml::find<toml::integer>(g, "latin_hypercube");
-      if (n < 1 || n > 10000) throw_bad_field(where + " latin_hypercube", static_cast<double>(n), "must be in [1, 10000]");
-      if (!g.contains("ranges") || !g.at("ranges").is_table() || g.at("ranges").as_table().empty())
-        throw InputError(where + ": latin_hypercube needs ranges = {NAME = [lower, upper], ...}");
-      std::vector<std::string> vars;
-      std::vector<std::pair<double, double>> ranges;
-      for (const auto& [k, v] : g.at("ranges").as_table()) {
-        if (!is_override_name(k) || k == "smooth_floor" || k == "particle_count")
-          throw InputError(where + " ranges " + k + ": not a continuous variable");
-        const auto r = toml::get<std::vector<double>>(v);
-        if (r.size() != 2 || !(r[0] < r[1])) throw InputError(where + " ranges " + k + ": must be [lower, upper] with lower < upper");
-        vars.push_back(k);
-        ranges.push_back({r[0], r[1]});
-      }
-      const std::uint64_t seed = g.contains("seed") ? static_cast<std::uint64_t>(toml::find<toml::integer>(g, "seed")) : c.run.seed;
-      for (const auto& sample : latin_hypercube(static_cast<int>(n), ranges, seed)) {
-        nlohmann::json p = nlohmann::json::object();
-        for (size_t k = 0; k < vars.size(); ++k) p[vars[k]] = std::round(sample[k] * 1e6) / 1e6;
-        own.push_back(p);
-      }
-    }
-    if (own.empty()) throw InputError(where + ": no points (give points or latin_hypercube)");
-    for (size_t i = 0; i < own.size(); ++i) {
-      CampaignPoint p;
-      p.id = point_id(gname, i, own.size());
-      p.role = role == "fit" ? Role::Fit : Role::Verify;
-      p.overrides = fixed;
-      p.overrides.update(own[i]);
-      p.scenario = apply_overrides(c.base, p.overrides, where + " point " + p.id);
-      try {
-        dem::validate(c.settings, p.scenario);
-      } catch (const InputError& e) {
-        throw InputError(path + " point " + p.id + ": " + e.what());
-      }
-      c.points.push_back(std::move(p));
-    }
-  }
+  for (const auto& g : root.at("group").as_array()) read_group(g, path, defaults, names, c);
   dem::RunOptions check = c.run;
   check.output_dir = "(per run)";
   dem::validate(check);
