@@ -106,26 +106,33 @@ nlohmann::json stats_json(const calibrate::VerifySummary& s) {
           {"within_2_model_sd_rate", std::isfinite(s.within_2_sd_rate) ? nlohmann::json(s.within_2_sd_rate) : nlohmann::json()}};
 }
 
-void run(const VerifyOptionsCli& o) {
-  if (o.data.empty()) throw InputError("--data: give at least one dataset");
-  // Before any work or output.
-  naming_options({{"gamma_bands", "--gamma-bands"}}, [&] { calibrate::check_gamma_band_edges(o.gamma_bands); });
-  std::vector<const Model*> models;
-  for (const auto& name : o.models.empty() ? model_names() : o.models) models.push_back(&find_model(name));
+// The held-out points of every dataset, each with its dataset's name (a DEM correction is not
+// judged on the points that trained it), and the datasets for the JSON.
+struct HeldOutPoints {
   std::vector<calibrate::DataPoint> points;
   std::vector<std::string> point_datasets;  // each point's dataset name
   nlohmann::json datasets = nlohmann::json::array();
+};
+
+HeldOutPoints read_held_out_points(const VerifyOptionsCli& o) {
+  HeldOutPoints h;
   for (const auto& path : o.data) {
     const calibrate::Dataset d = calibrate::read_dataset(path);
-    datasets.push_back({{"path", path}, {"dem_engine", calibrate::dataset_dem_engine(d)}});
+    h.datasets.push_back({{"path", path}, {"dem_engine", calibrate::dataset_dem_engine(d)}});
     for (auto& p : calibrate::held_out_points(d, o.all)) {
-      points.push_back(std::move(p));
-      point_datasets.push_back(d.name);
+      h.points.push_back(std::move(p));
+      h.point_datasets.push_back(d.name);
     }
   }
-  if (points.empty())
+  if (h.points.empty())
     throw InputError("--data: no held-out DEM point with a v_c (role \"verify\"); --all verifies on every DEM point");
-  // Every calibration is read before any work or output.
+  return h;
+}
+
+// Each model's parameters and their label: the calibration given, else the shipped one, else
+// the model's defaults.
+std::vector<std::pair<ParameterValues, std::string>> calibrations_for(const VerifyOptionsCli& o,
+                                                                      const std::vector<const Model*>& models) {
   std::vector<std::pair<ParameterValues, std::string>> params;
   for (const Model* m : models) {
     const std::string file = file_for(o.calibrations, "--calibration", m->name());
@@ -138,29 +145,18 @@ void run(const VerifyOptionsCli& o) {
       params.push_back({resolve_parameters(*m, {}), "model defaults, no shipped calibration"});
     }
   }
-  std::vector<std::pair<const Model*, std::pair<calibrate::DemCorrection, std::string>>> corrections;
-  for (const Model* m : models)
-    if (auto c = correction_for(o, *m)) corrections.push_back({m, std::move(*c)});
-  if (!o.plot_prefix.empty()) {
-    require_gnuplot();
-    require_writable_output("--plot", o.plot_prefix + ".png");
-  }
-  if (!o.json_path.empty()) require_writable_output("--json", o.json_path);
+  return params;
+}
 
-  std::printf("vibcon verify: %zu held-out DEM points; goal |error| <= max(20 %%, 0.5 mm/s)\n", points.size());
-  for (const auto& d : datasets)
-    if (!d["dem_engine"].get<std::string>().empty())
-      std::printf("  data %s: DEM engine %s\n", d["path"].get<std::string>().c_str(), d["dem_engine"].get<std::string>().c_str());
-  std::vector<calibrate::VerifySummary> summaries;
-  std::vector<std::vector<calibrate::GammaBand>> bands;
-  for (size_t k = 0; k < models.size(); ++k) {
-    summaries.push_back(calibrate::verify_model(*models[k], params[k].first, params[k].second, points, PredictOptions{}));
-    bands.push_back(o.gamma_bands.empty() ? std::vector<calibrate::GammaBand>{}
-                                          : calibrate::by_gamma(summaries.back(), o.gamma_bands));
-    print_summary(summaries.back(), bands.back());
-  }
+using ModelCorrection = std::pair<const Model*, std::pair<calibrate::DemCorrection, std::string>>;
+
+// The corrected models on the points that did not train their correction; a correction with no
+// such point is reported and left out of the summaries.
+void verify_corrections(const VerifyOptionsCli& o, const std::vector<ModelCorrection>& corrections,
+                        const HeldOutPoints& h, std::vector<calibrate::VerifySummary>& summaries,
+                        std::vector<std::vector<calibrate::GammaBand>>& bands) {
   for (const auto& [m, c] : corrections) {
-    calibrate::VerifySummary s = calibrate::verify_corrected(*m, c.first, c.second, points, point_datasets, PredictOptions{});
+    calibrate::VerifySummary s = calibrate::verify_corrected(*m, c.first, c.second, h.points, h.point_datasets, PredictOptions{});
     const size_t trained = s.left_out_trained;
     if (s.rows.empty()) {
       std::printf("\n%s: no point to judge it on (%zu trained it, %zu outside its box)\n", s.model.c_str(), trained,
@@ -172,61 +168,101 @@ void run(const VerifyOptionsCli& o) {
     std::printf("  left out: %zu points that trained the correction, %zu outside its box\n", trained, s.left_out.size() - trained);
     summaries.push_back(std::move(s));
   }
-  if (!o.json_path.empty()) {
-    nlohmann::json j = {{"points", points.size()}, {"datasets", datasets}, {"models", nlohmann::json::array()}};
-    for (size_t k = 0; k < summaries.size(); ++k) {
-      const auto& s = summaries[k];
-      nlohmann::json rows = nlohmann::json::array();
-      for (const auto& r : s.rows)
-        rows.push_back({{"id", r.id}, {"gamma", r.gamma}, {"dem_v_c_mm_s", units::m_to_mm(r.dem_m_s)}, {"dem_spread_mm_s", units::m_to_mm(r.dem_spread_m_s)},
-                        {"dem_standard_error_mm_s", units::m_to_mm(r.dem_standard_error_m_s)},
-                        {"model_v_c_mm_s", units::m_to_mm(r.model_m_s)}, {"error_mm_s", units::m_to_mm(r.error_m_s)},
-                        {"within_goal", r.within_goal}, {"within_2_dem_se", r.within_noise}, {"dem_state", state_number(r.dem_state)},
-                        {"model_state", state_number(r.model_state)}, {"dem_time_s", r.dem_time_s}, {"model_time_s", r.model_time_s},
-                        {"model_sd_mm_s", units::m_to_mm(r.model_sd_m_s)}});
-      nlohmann::json m = stats_json(s);
-      m["model"] = s.model;
-      m["calibration"] = s.calibration;
-      m["rows"] = rows;
-      if (!s.left_out.empty()) m["left_out"] = s.left_out;
-      nlohmann::json jb = nlohmann::json::array();
-      for (const auto& b : bands[k]) {
-        nlohmann::json e = stats_json(b.summary);
-        e["gamma_lower"] = b.lower;
-        e["gamma_upper"] = std::isinf(b.upper) ? nlohmann::json() : nlohmann::json(b.upper);
-        jb.push_back(e);
-      }
-      m["gamma_bands"] = jb;
-      j["models"].push_back(m);
-    }
-    j["provenance"] = provenance(points.front().scenario, 0);
-    write_file_atomically(o.json_path, j.dump(2) + "\n");
+}
+
+nlohmann::json summary_json(const calibrate::VerifySummary& s, const std::vector<calibrate::GammaBand>& bands) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& r : s.rows)
+    rows.push_back({{"id", r.id}, {"gamma", r.gamma}, {"dem_v_c_mm_s", units::m_to_mm(r.dem_m_s)}, {"dem_spread_mm_s", units::m_to_mm(r.dem_spread_m_s)},
+                    {"dem_standard_error_mm_s", units::m_to_mm(r.dem_standard_error_m_s)},
+                    {"model_v_c_mm_s", units::m_to_mm(r.model_m_s)}, {"error_mm_s", units::m_to_mm(r.error_m_s)},
+                    {"within_goal", r.within_goal}, {"within_2_dem_se", r.within_noise}, {"dem_state", state_number(r.dem_state)},
+                    {"model_state", state_number(r.model_state)}, {"dem_time_s", r.dem_time_s}, {"model_time_s", r.model_time_s},
+                    {"model_sd_mm_s", units::m_to_mm(r.model_sd_m_s)}});
+  nlohmann::json m = stats_json(s);
+  m["model"] = s.model;
+  m["calibration"] = s.calibration;
+  m["rows"] = rows;
+  if (!s.left_out.empty()) m["left_out"] = s.left_out;
+  nlohmann::json jb = nlohmann::json::array();
+  for (const auto& b : bands) {
+    nlohmann::json e = stats_json(b.summary);
+    e["gamma_lower"] = b.lower;
+    e["gamma_upper"] = std::isinf(b.upper) ? nlohmann::json() : nlohmann::json(b.upper);
+    jb.push_back(e);
   }
+  m["gamma_bands"] = jb;
+  return m;
+}
+
+void write_verify_json(const std::string& path, const HeldOutPoints& h,
+                       const std::vector<calibrate::VerifySummary>& summaries,
+                       const std::vector<std::vector<calibrate::GammaBand>>& bands) {
+  nlohmann::json j = {{"points", h.points.size()}, {"datasets", h.datasets}, {"models", nlohmann::json::array()}};
+  for (size_t k = 0; k < summaries.size(); ++k) j["models"].push_back(summary_json(summaries[k], bands[k]));
+  j["provenance"] = provenance(h.points.front().scenario, 0);
+  write_file_atomically(path, j.dump(2) + "\n");
+}
+
+void write_parity_plot(const std::string& prefix, const std::vector<calibrate::VerifySummary>& summaries) {
+  const std::string data_path = prefix + ".dat";
+  std::ostringstream dat, body;
+  double lo = 0.0, hi = 0.0;
+  for (const auto& s : summaries) {
+    dat << "# " << s.model << "\n";
+    for (const auto& r : s.rows) {
+      // Error bars: 2 standard errors of the DEM's mean, the band the model can hope to hit.
+      dat << units::m_to_mm(r.dem_m_s) << ' ' << units::m_to_mm(r.model_m_s) << ' '
+          << 2.0 * units::m_to_mm(r.dem_standard_error_m_s) << "\n";
+      lo = std::min({lo, units::m_to_mm(r.dem_m_s), units::m_to_mm(r.model_m_s)});
+      hi = std::max({hi, units::m_to_mm(r.dem_m_s), units::m_to_mm(r.model_m_s)});
+    }
+    dat << "\n\n";
+  }
+  write_file_atomically(data_path, dat.str());
+  const double pad = 0.05 * (hi - lo + 1.0);
+  body << "set title 'model v_c against held-out DEM v_c (DEM: 2 standard errors)'\nset xlabel 'DEM v_c [mm/s]'\nset ylabel 'model v_c [mm/s]'\n"
+       << "set key top left\nset grid\nset xrange [" << lo - pad << ":" << hi + pad << "]\nset yrange [" << lo - pad
+       << ":" << hi + pad << "]\nplot x title 'parity' lc rgb 'gray' dt 2";
+  for (size_t k = 0; k < summaries.size(); ++k)
+    body << ", '" << data_path << "' index " << k << " using 1:2:3 with xerrorbars pt 7 title '" << summaries[k].model << "'";
+  const PlotFiles f = render_plot(prefix, body.str());
+  std::printf("\nparity plot: %s, %s (data %s)\n", f.png.c_str(), f.svg.c_str(), data_path.c_str());
+}
+
+void run(const VerifyOptionsCli& o) {
+  if (o.data.empty()) throw InputError("--data: give at least one dataset");
+  // Before any work or output.
+  naming_options({{"gamma_bands", "--gamma-bands"}}, [&] { calibrate::check_gamma_band_edges(o.gamma_bands); });
+  std::vector<const Model*> models;
+  for (const auto& name : o.models.empty() ? model_names() : o.models) models.push_back(&find_model(name));
+  const HeldOutPoints h = read_held_out_points(o);
+  // Every calibration is read before any work or output.
+  const std::vector<std::pair<ParameterValues, std::string>> params = calibrations_for(o, models);
+  std::vector<ModelCorrection> corrections;
+  for (const Model* m : models)
+    if (auto c = correction_for(o, *m)) corrections.push_back({m, std::move(*c)});
   if (!o.plot_prefix.empty()) {
-    const std::string data_path = o.plot_prefix + ".dat";
-    std::ostringstream dat, body;
-    double lo = 0.0, hi = 0.0;
-    for (const auto& s : summaries) {
-      dat << "# " << s.model << "\n";
-      for (const auto& r : s.rows) {
-        // Error bars: 2 standard errors of the DEM's mean, the band the model can hope to hit.
-        dat << units::m_to_mm(r.dem_m_s) << ' ' << units::m_to_mm(r.model_m_s) << ' '
-            << 2.0 * units::m_to_mm(r.dem_standard_error_m_s) << "\n";
-        lo = std::min({lo, units::m_to_mm(r.dem_m_s), units::m_to_mm(r.model_m_s)});
-        hi = std::max({hi, units::m_to_mm(r.dem_m_s), units::m_to_mm(r.model_m_s)});
-      }
-      dat << "\n\n";
-    }
-    write_file_atomically(data_path, dat.str());
-    const double pad = 0.05 * (hi - lo + 1.0);
-    body << "set title 'model v_c against held-out DEM v_c (DEM: 2 standard errors)'\nset xlabel 'DEM v_c [mm/s]'\nset ylabel 'model v_c [mm/s]'\n"
-         << "set key top left\nset grid\nset xrange [" << lo - pad << ":" << hi + pad << "]\nset yrange [" << lo - pad
-         << ":" << hi + pad << "]\nplot x title 'parity' lc rgb 'gray' dt 2";
-    for (size_t k = 0; k < summaries.size(); ++k)
-      body << ", '" << data_path << "' index " << k << " using 1:2:3 with xerrorbars pt 7 title '" << summaries[k].model << "'";
-    const PlotFiles f = render_plot(o.plot_prefix, body.str());
-    std::printf("\nparity plot: %s, %s (data %s)\n", f.png.c_str(), f.svg.c_str(), data_path.c_str());
+    require_gnuplot();
+    require_writable_output("--plot", o.plot_prefix + ".png");
   }
+  if (!o.json_path.empty()) require_writable_output("--json", o.json_path);
+
+  std::printf("vibcon verify: %zu held-out DEM points; goal |error| <= max(20 %%, 0.5 mm/s)\n", h.points.size());
+  for (const auto& d : h.datasets)
+    if (!d["dem_engine"].get<std::string>().empty())
+      std::printf("  data %s: DEM engine %s\n", d["path"].get<std::string>().c_str(), d["dem_engine"].get<std::string>().c_str());
+  std::vector<calibrate::VerifySummary> summaries;
+  std::vector<std::vector<calibrate::GammaBand>> bands;
+  for (size_t k = 0; k < models.size(); ++k) {
+    summaries.push_back(calibrate::verify_model(*models[k], params[k].first, params[k].second, h.points, PredictOptions{}));
+    bands.push_back(o.gamma_bands.empty() ? std::vector<calibrate::GammaBand>{}
+                                          : calibrate::by_gamma(summaries.back(), o.gamma_bands));
+    print_summary(summaries.back(), bands.back());
+  }
+  verify_corrections(o, corrections, h, summaries, bands);
+  if (!o.json_path.empty()) write_verify_json(o.json_path, h, summaries, bands);
+  if (!o.plot_prefix.empty()) write_parity_plot(o.plot_prefix, summaries);
 }
 
 }  // namespace
