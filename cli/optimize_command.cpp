@@ -224,31 +224,38 @@ void check_dem_verification(const OptimizeOptionsCli& o, const DesignProblem& p,
       throw InputError("--verify-dem: " + dir + " exists already; remove it or choose another --history");
 }
 
-void run(const OptimizeOptionsCli& o) {
-  require_writable_output("--history", o.history_csv);
-  if (!o.plot_prefix.empty()) require_writable_output("--plot", o.plot_prefix + ".png");
+// The problem as the design file and the flags make it, with its parameters' origin.
+struct PreparedProblem {
   DesignProblem p;
+  SearchSettings ss;
+  std::shared_ptr<const calibrate::DemCorrection> correction;
+  ModelChoice choice;
+};
+
+// Builds the problem and checks all of its bad input before any search.
+PreparedProblem prepare_problem(const OptimizeOptionsCli& o) {
+  PreparedProblem prep;
+  DesignProblem& p = prep.p;
   p.base = build_scenario(o.scenario);
   p.model = &chosen_model(o.model);
   // Shared by the search's threads; read once, before any work.
-  std::shared_ptr<const calibrate::DemCorrection> correction;
+  std::shared_ptr<const calibrate::DemCorrection>& correction = prep.correction;
   if (auto c = chosen_dem_correction(o.dem_correction, o.model, *p.model))
     correction = std::make_shared<const calibrate::DemCorrection>(std::move(*c));
-  const ModelChoice choice = correction ? choice_of(*correction) : chosen_parameters(o.model, *p.model);
-  p.parameters = choice.parameters;
+  prep.choice = correction ? choice_of(*correction) : chosen_parameters(o.model, *p.model);
+  p.parameters = prep.choice.parameters;
   p.variables = default_design_variables();
   p.predict.max_periods = 200;  // per evaluation; chaotic designs are valued conservatively anyway
-  SearchSettings ss;
+  SearchSettings& ss = prep.ss;
   ss.threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   ss.starts = std::max(2, ss.threads);
   if (!o.design_path.empty()) read_design_file(o.design_path, p, ss);
   apply_flags(o, p, ss);
-  const std::string& calibration = choice.calibration;
-  const std::optional<CalibratedRange>& range = choice.range;
+  const std::optional<CalibratedRange>& range = prep.choice.range;
   if (o.within_calibration) {
     if (!range)
       throw InputError("--within-calibration: the " + p.model->name() + " model's parameters come from " +
-                       calibration + ", which records no calibrated range");
+                       prep.choice.calibration + ", which records no calibrated range");
     keep_within_calibrated_range(p, *range);
   }
   if (correction) steer_by_correction(p, correction);
@@ -256,58 +263,60 @@ void run(const OptimizeOptionsCli& o) {
   if (ss.global_evaluations < 10 || ss.global_evaluations > 1000000)
     throw_bad_field("evaluations", ss.global_evaluations, "must be in [10, 1e6]");
   validate_design(p);
-  if (!o.no_plot) require_gnuplot();
-  const std::string stem = std::filesystem::path(o.history_csv).replace_extension("").string();
-  const std::string dem_optimum_dir = stem + "-dem-optimum", dem_baseline_dir = stem + "-dem-baseline";
-  if (o.verify_dem) check_dem_verification(o, p, {dem_optimum_dir, dem_baseline_dir});
+  return prep;
+}
 
-  const auto t0 = std::chrono::steady_clock::now();
-  const DesignResult r = optimize_design(p, ss);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_history(o.history_csv, r, p);
-  std::string plot_note;
-  if (!o.no_plot) {
-    std::string prefix = o.plot_prefix;
-    if (prefix.empty()) prefix = std::filesystem::path(o.history_csv).replace_extension("").string();
-    const auto files = render_plot(prefix, convergence_script(o.history_csv, r.free_variables.size(),
-                                                              ss.starts, objective_unit(p.objective)));
-    plot_note = files.png + ", " + files.svg;
-  }
-  const double improvement = r.baseline.objective > 0.0 ? r.optimum.objective / r.baseline.objective : 0.0;
+// What the run made beside the search result, for the reports.
+struct RunOutputs {
+  double wall_s = 0.0;
+  std::string plot_note;  // the convergence plot's files, if drawn
   std::optional<dem::DemResult> dem_optimum, dem_baseline;
-  if (o.verify_dem) {
-    std::filesystem::create_directories(dem_optimum_dir);
-    std::filesystem::create_directories(dem_baseline_dir);
-    dem_optimum = run_dem_check(r.optimum.scenario, dem_optimum_dir, o, ss.seed);
-    dem_baseline = run_dem_check(r.baseline.scenario, dem_baseline_dir, o, ss.seed);
-  }
-  if (o.json) {
-    nlohmann::json j = {{"model", p.model->name()},
-                        {"objective", objective_name(p.objective)},
-                        {"objective_unit", objective_unit(p.objective)},
-                        {"feasible", r.feasible},
-                        {"optimum", point_json(r.optimum)},
-                        {"baseline", point_json(r.baseline)},
-                        {"improvement_factor", improvement},
-                        {"free_variables", r.free_variables},
-                        {"active_constraints", r.active_constraints},
-                        {"sensitivity", r.sensitivity},
-                        {"noise_check", r.noise_check},
-                        {"evaluations", r.search.history.size()},
-                        {"wall_time_s", wall_s},
-                        {"calibration", calibration},
-                        {"optimum_calibrated_range", calibrated_range_report(range, r.optimum.scenario)},
-                        {"dem_correction", correction ? nlohmann::json(dem_correction_label(o.dem_correction, *p.model)) : nlohmann::json()},
-                        {"optimum_dem_corrected", estimate_json(r.optimum)},
-                        {"baseline_dem_corrected", estimate_json(r.baseline)},
-                        {"dem_optimum", dem_optimum ? dem::to_json(*dem_optimum) : nlohmann::json(nullptr)},
-                        {"dem_baseline", dem_baseline ? dem::to_json(*dem_baseline) : nlohmann::json(nullptr)},
-                        {"scenario", scenario_to_json(r.optimum.scenario)},
-                        {"provenance", provenance(p.base, ss.seed)}};
-    std::cout << j.dump(2) << "\n";
-    fail_if_infeasible(r);
-    return;
-  }
+};
+
+double improvement_of(const DesignResult& r) {
+  return r.baseline.objective > 0.0 ? r.optimum.objective / r.baseline.objective : 0.0;
+}
+
+void print_json_report(const OptimizeOptionsCli& o, const PreparedProblem& prep, const DesignResult& r,
+                       const RunOutputs& out) {
+  const DesignProblem& p = prep.p;
+  nlohmann::json j = {{"model", p.model->name()},
+                      {"objective", objective_name(p.objective)},
+                      {"objective_unit", objective_unit(p.objective)},
+                      {"feasible", r.feasible},
+                      {"optimum", point_json(r.optimum)},
+                      {"baseline", point_json(r.baseline)},
+                      {"improvement_factor", improvement_of(r)},
+                      {"free_variables", r.free_variables},
+                      {"active_constraints", r.active_constraints},
+                      {"sensitivity", r.sensitivity},
+                      {"noise_check", r.noise_check},
+                      {"evaluations", r.search.history.size()},
+                      {"wall_time_s", out.wall_s},
+                      {"calibration", prep.choice.calibration},
+                      {"optimum_calibrated_range", calibrated_range_report(prep.choice.range, r.optimum.scenario)},
+                      {"dem_correction", prep.correction ? nlohmann::json(dem_correction_label(o.dem_correction, *p.model)) : nlohmann::json()},
+                      {"optimum_dem_corrected", estimate_json(r.optimum)},
+                      {"baseline_dem_corrected", estimate_json(r.baseline)},
+                      {"dem_optimum", out.dem_optimum ? dem::to_json(*out.dem_optimum) : nlohmann::json(nullptr)},
+                      {"dem_baseline", out.dem_baseline ? dem::to_json(*out.dem_baseline) : nlohmann::json(nullptr)},
+                      {"scenario", scenario_to_json(r.optimum.scenario)},
+                      {"provenance", provenance(p.base, prep.ss.seed)}};
+  std::cout << j.dump(2) << "\n";
+}
+
+void print_dem_check(const char* what, const DesignPoint& d, const dem::DemResult& dem) {
+  const std::string state = dem.flow_state ? std::to_string(state_number(*dem.flow_state)) : std::string("undetermined");
+  std::printf("  DEM %-8s v_c = %+.3f +- %.3f mm/s over %zu periods (state %s); model v_c = %+.3f mm/s\n",
+              what, dem.conveying_velocity_mm_s, dem.conveying_velocity_stddev_mm_s,
+              dem.measured_periods, state.c_str(), units::m_to_mm(d.prediction.conveying_velocity_m_s));
+}
+
+void print_text_report(const OptimizeOptionsCli& o, const PreparedProblem& prep, const DesignResult& r,
+                       const RunOutputs& out, const std::array<std::string, 2>& dem_dirs) {
+  const DesignProblem& p = prep.p;
+  const SearchSettings& ss = prep.ss;
+  const std::string& calibration = prep.choice.calibration;
   std::printf("vibcon optimize: %s model, objective %s [%s], %zu free variables, %d starts\n",
               p.model->name().c_str(), objective_name(p.objective).c_str(),
               objective_unit(p.objective).c_str(), r.free_variables.size(), ss.starts);
@@ -315,13 +324,13 @@ void run(const OptimizeOptionsCli& o) {
   for (const auto& [k, v] : r.optimum.values) std::printf(" %s = %.4g", k.c_str(), v);
   std::printf("\n  objective   %.5g%s (%s = %+.3f mm/s, state %d, R_c = %.4f 1/s)\n",
               r.optimum.objective, r.feasible ? "" : "  INFEASIBLE: no point met every constraint",
-              correction ? "the model's own v_c" : "v_c", r.optimum.prediction.conveying_velocity_m_s * 1e3,
+              prep.correction ? "the model's own v_c" : "v_c", r.optimum.prediction.conveying_velocity_m_s * 1e3,
               state_number(r.optimum.prediction.state), r.optimum.prediction.conveying_rate_per_s);
   std::printf("  baseline    %.5g (the starting design: v_c = %+.3f mm/s, state %d)\n",
               r.baseline.objective, r.baseline.prediction.conveying_velocity_m_s * 1e3,
               state_number(r.baseline.prediction.state));
-  if (r.baseline.objective > 0.0) std::printf("  improvement x %.2f\n", improvement);
-  if (correction && r.optimum.estimate && r.baseline.estimate)
+  if (r.baseline.objective > 0.0) std::printf("  improvement x %.2f\n", improvement_of(r));
+  if (prep.correction && r.optimum.estimate && r.baseline.estimate)
     std::printf("  corrected   DEM-corrected v_c = %+.3f +- %.3f mm/s at the optimum, %+.3f +- %.3f at the baseline "
                 "(optimised: v - 2 sd; %s)\n",
                 r.optimum.estimate->v_c_m_s * 1e3, r.optimum.estimate->standard_deviation_m_s * 1e3,
@@ -333,23 +342,51 @@ void run(const OptimizeOptionsCli& o) {
   for (const auto& [k, v] : r.sensitivity) std::printf(" d/d %s = %.3g;", k.c_str(), v);
   std::printf("\n  noise       |objective change| with model tolerances halved: %.3g\n", r.noise_check);
   std::printf("  search      %zu evaluations in %.2f s on %d threads\n", r.search.history.size(),
-              wall_s, ss.threads);
+              out.wall_s, ss.threads);
   std::printf("  params      %s\n", calibration.c_str());
-  const std::string range_line = calibrated_range_line(range, r.optimum.scenario, calibration);
+  const std::string range_line = calibrated_range_line(prep.choice.range, r.optimum.scenario, calibration);
   if (!range_line.empty()) std::printf("  range       optimum %s\n", range_line.c_str());
   if (o.verify_dem) {
-    auto line = [&](const char* what, const DesignPoint& d, const dem::DemResult& dem) {
-      const std::string state = dem.flow_state ? std::to_string(state_number(*dem.flow_state)) : std::string("undetermined");
-      std::printf("  DEM %-8s v_c = %+.3f +- %.3f mm/s over %zu periods (state %s); model v_c = %+.3f mm/s\n",
-                  what, dem.conveying_velocity_mm_s, dem.conveying_velocity_stddev_mm_s,
-                  dem.measured_periods, state.c_str(), units::m_to_mm(d.prediction.conveying_velocity_m_s));
-    };
-    line("optimum", r.optimum, *dem_optimum);
-    line("baseline", r.baseline, *dem_baseline);
+    print_dem_check("optimum", r.optimum, *out.dem_optimum);
+    print_dem_check("baseline", r.baseline, *out.dem_baseline);
   }
-  std::printf("  wrote       %s%s%s%s\n", o.history_csv.c_str(), plot_note.empty() ? "" : ", ",
-              plot_note.c_str(),
-              o.verify_dem ? (", " + dem_optimum_dir + "/, " + dem_baseline_dir + "/").c_str() : "");
+  std::printf("  wrote       %s%s%s%s\n", o.history_csv.c_str(), out.plot_note.empty() ? "" : ", ",
+              out.plot_note.c_str(),
+              o.verify_dem ? (", " + dem_dirs[0] + "/, " + dem_dirs[1] + "/").c_str() : "");
+}
+
+// The convergence plot of the history; returns its files for the report.
+std::string plot_convergence(const OptimizeOptionsCli& o, const PreparedProblem& prep, const DesignResult& r) {
+  std::string prefix = o.plot_prefix;
+  if (prefix.empty()) prefix = std::filesystem::path(o.history_csv).replace_extension("").string();
+  const auto files = render_plot(prefix, convergence_script(o.history_csv, r.free_variables.size(),
+                                                            prep.ss.starts, objective_unit(prep.p.objective)));
+  return files.png + ", " + files.svg;
+}
+
+void run(const OptimizeOptionsCli& o) {
+  require_writable_output("--history", o.history_csv);
+  if (!o.plot_prefix.empty()) require_writable_output("--plot", o.plot_prefix + ".png");
+  const PreparedProblem prep = prepare_problem(o);
+  if (!o.no_plot) require_gnuplot();
+  const std::string stem = std::filesystem::path(o.history_csv).replace_extension("").string();
+  const std::array<std::string, 2> dem_dirs = {stem + "-dem-optimum", stem + "-dem-baseline"};
+  if (o.verify_dem) check_dem_verification(o, prep.p, dem_dirs);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const DesignResult r = optimize_design(prep.p, prep.ss);
+  RunOutputs out;
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_history(o.history_csv, r, prep.p);
+  if (!o.no_plot) out.plot_note = plot_convergence(o, prep, r);
+  if (o.verify_dem) {
+    std::filesystem::create_directories(dem_dirs[0]);
+    std::filesystem::create_directories(dem_dirs[1]);
+    out.dem_optimum = run_dem_check(r.optimum.scenario, dem_dirs[0], o, prep.ss.seed);
+    out.dem_baseline = run_dem_check(r.baseline.scenario, dem_dirs[1], o, prep.ss.seed);
+  }
+  if (o.json) print_json_report(o, prep, r, out);
+  else print_text_report(o, prep, r, out, dem_dirs);
   fail_if_infeasible(r);
 }
 
