@@ -29,7 +29,7 @@ TEST_CASE("misspelled keys and bad values are errors naming the field") {
   CHECK_THROWS_WITH(vibcon::read_scenario_text("[drive]\namplitud_mm = 0.4\n", "f.toml"),
                     Contains("drive.amplitud_mm") && Contains("amplitude_mm"));
   CHECK_THROWS_WITH(vibcon::read_scenario_text("[drive]\namplitude_mm = -1\n", "f.toml"),
-                    Contains("drive.amplitude_mm") && Contains("> 0"));
+                    Contains("drive.amplitude_mm") && Contains("[1e-06, 100]"));
   CHECK_THROWS_WITH(vibcon::read_scenario_text("[trough]\nincline_deg = 95\n", "f.toml"),
                     Contains("trough.incline_deg"));
   CHECK_THROWS_WITH(vibcon::read_scenario_text("[material]\nrestitution_pw = 1.5\n", "f.toml"),
