@@ -170,25 +170,17 @@ void DemSystem::compute_forces(double history_dt) {
 }
 
 template <class Laws>
-void DemSystem::compute_forces_with(double history_dt) {
+void DemSystem::pair_contacts_with(const Laws& pp, double history_dt, std::atomic<long>& bad_pair) {
   using Rolling = typename Laws::Rolling;
   constexpr bool rolling_history = Rolling::has_history;
   Particles& p = particles_;
   const long n = static_cast<long>(p.size());
-  const double t = time();
-  const double X = trough_x(t), Z = trough_z(t);
-  const V3 wall_v{trough_vx(t), 0.0, trough_vz(t)};
   const double dt = dt_;
   const double max_frac = settings_.max_overlap_fraction;
   const bool per_x = box_.periodic_x, per_y = box_.periodic_y;
   const double lx = box_.length_x, ly = box_.length_y;
-  const LawInputs in{settings_.law_coefficients, settings_.rolling_model};
-  const Laws pp = Laws::make(pp_, in), pw = Laws::make(pw_, in);
-
   // Pair contacts: each pair writes only its own slots. Raw pointers captured by value, so
   // that stores through one array do not force reloads of every other array's base.
-  double t0 = omp_get_wtime();
-  std::atomic<long> bad_pair{none};
   const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
   const double *vx = p.vx.data(), *vy = p.vy.data(), *vz = p.vz.data();
   const double *wx = p.wx.data(), *wy = p.wy.data(), *wz = p.wz.data();
@@ -246,11 +238,25 @@ void DemSystem::compute_forces_with(double history_dt) {
       pair_normal[c] = cf.normal;
     }
   });
-  double t1 = omp_get_wtime();
-  times_.contacts += t1 - t0;
+}
 
+template <class Laws>
+void DemSystem::wall_contacts_with(const Laws& pw, double history_dt, std::atomic<long>& bad_wall,
+                                   std::atomic<long>& degenerate) {
+  using Rolling = typename Laws::Rolling;
+  constexpr bool rolling_history = Rolling::has_history;
+  Particles& p = particles_;
+  const long n = static_cast<long>(p.size());
+  const double t = time();
+  const double X = trough_x(t), Z = trough_z(t);
+  const V3 wall_v{trough_vx(t), 0.0, trough_vz(t)};
+  const double dt = dt_;
+  const double max_frac = settings_.max_overlap_fraction;
+  const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
+  const double *vx = p.vx.data(), *vy = p.vy.data(), *vz = p.vz.data();
+  const double *wx = p.wx.data(), *wy = p.wy.data(), *wz = p.wz.data();
+  const double *radius = p.radius.data(), *mass = p.mass.data(), *inv_inertia = p.inv_inertia.data();
   // Wall contacts, per particle, with the history matched by wall feature.
-  std::atomic<long> bad_wall{none}, degenerate{none};
   std::int64_t* wall_key = p.wall_key.data();
   V3* wall_xi = p.wall_xi.data();
   V3* wall_roll = p.wall_roll.data();
@@ -315,8 +321,12 @@ void DemSystem::compute_forces_with(double history_dt) {
     wall_force[k] = f;
     wall_torque[k] = tq;
   });
-  double t2 = omp_get_wtime();
-  times_.walls += t2 - t1;
+}
+
+// Ends the run naming the first particle (lowest index) of each kind of bad contact found.
+void DemSystem::report_bad_contacts(const std::atomic<long>& bad_pair, const std::atomic<long>& bad_wall,
+                                    const std::atomic<long>& degenerate) const {
+  const Particles& p = particles_;
   if (degenerate != none)
     fail(degenerate, "touches more wall features than a sphere can",
          "a particle larger than the fin geometry allows, or deep inside a wall");
@@ -334,6 +344,22 @@ void DemSystem::compute_forces_with(double history_dt) {
          "an impact faster than the time step resolves, or overlapping initial positions; "
          "lower the time step");
   }
+}
+
+template <class Laws>
+void DemSystem::compute_forces_with(double history_dt) {
+  const LawInputs in{settings_.law_coefficients, settings_.rolling_model};
+  const Laws pp = Laws::make(pp_, in), pw = Laws::make(pw_, in);
+  const double t0 = omp_get_wtime();
+  std::atomic<long> bad_pair{none};
+  pair_contacts_with<Laws>(pp, history_dt, bad_pair);
+  const double t1 = omp_get_wtime();
+  times_.contacts += t1 - t0;
+  std::atomic<long> bad_wall{none}, degenerate{none};
+  wall_contacts_with<Laws>(pw, history_dt, bad_wall, degenerate);
+  const double t2 = omp_get_wtime();
+  times_.walls += t2 - t1;
+  report_bad_contacts(bad_pair, bad_wall, degenerate);
 }
 
 // The first half kick and the drift, with the checks for escapes and discharges.

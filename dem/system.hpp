@@ -5,6 +5,7 @@
 // Each contact writes only its own slots and each particle gathers its contacts in the
 // canonical order, so the result does not depend on the number of threads.
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -130,6 +131,15 @@ class DemSystem {
   void compute_forces(double history_dt);
   template <class Laws>
   void compute_forces_with(double history_dt);
+  // The force computation's two passes (each pair writes its own slots; each particle its own
+  // wall contacts) and the report of the first bad contact of each kind.
+  template <class Laws>
+  void pair_contacts_with(const Laws& pp, double history_dt, std::atomic<long>& bad_pair);
+  template <class Laws>
+  void wall_contacts_with(const Laws& pw, double history_dt, std::atomic<long>& bad_wall,
+                          std::atomic<long>& degenerate);
+  void report_bad_contacts(const std::atomic<long>& bad_pair, const std::atomic<long>& bad_wall,
+                           const std::atomic<long>& degenerate) const;
   void gather_and_kick();
   [[noreturn]] void fail(std::size_t i, const std::string& what, const std::string& cause) const;
 
