@@ -30,25 +30,6 @@ printf '[material]\nparticle_shear_modulus_pa = 1e309\n' > "$work/big_float.toml
 printf '[trough]\nwidth_mm = 0.05\n' > "$work/narrow.toml"
 printf '[drive]\n"amp\\u0000litude" = 1\n' > "$work/nul_key.toml"
 
-# Runs vibcon with the arguments in a fresh $work/out and counts the case: it must exit 2,
-# name the field and leave the folder empty.
-expect_refused() {
-  local name=$1 field=$2
-  shift 2
-  local out="$work/out"
-  rm -rf "$out" && mkdir "$out"
-  local err
-  err=$(cd "$out" && "$vibcon" "$@" 2>&1 >/dev/null </dev/null)
-  local rc=$?
-  local files
-  files=$(ls -A "$out")
-  if [ "$rc" -ne 2 ] || [ -n "$files" ] || ! grep -q -- "$field" <<<"$err"; then
-    echo "FAIL: $name: rc=$rc files=[$files] message=[$err]"
-    failures=$((failures + 1))
-  else
-    passed=$((passed + 1))
-  fi
-}
 
 expect_rejected() {
   local name=$1 field=$2
