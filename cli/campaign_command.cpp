@@ -3,8 +3,14 @@
 // resume the run in progress), progress with an ETA over the whole campaign, failed runs
 // recorded; writes the dataset JSON and, when asked, the run manifest behind it. On a cluster,
 // --shard I/N runs one part of the points into the shared cache and --merge builds the dataset
-// from the cache once every part has finished (calibrate/campaign_shard.hpp).
+// from the cache once every part has finished (calibrate/campaign_shard.hpp). On one machine,
+// --jobs runs that many points at once, each in a process of its own (by default as many as
+// the cores allow at the runs' thread count: two one-thread runs outpace one two-thread run).
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
+#include <thread>
 #include <memory>
 #include <optional>
 
@@ -35,6 +41,7 @@ struct CampaignOptionsCli {
   std::string shard;  // "I/N"; empty: every point
   bool merge = false;
   int threads = 0;  // 0: the campaign file's
+  int jobs = 0;     // points run at once; 0: the cores over the threads per run
   std::string engine = calibrate::embedded_engine_name;
   std::optional<int> ranks;  // liggghts: MPI ranks per run
 };
@@ -45,6 +52,9 @@ void check_engine_options(const CampaignOptionsCli& o) {
   if (o.ranks && !liggghts) throw InputError("--np: MPI ranks belong to --engine liggghts (the embedded engine takes --threads)");
   if (o.threads != 0 && liggghts) throw InputError("--threads: OpenMP threads belong to the embedded engine (LIGGGHTS takes --np)");
   if (o.threads < 0 || o.threads > 256) throw_bad_field("--threads", o.threads, "must be in [0, 256]");
+  if (o.jobs < 0 || o.jobs > 256) throw_bad_field("--jobs", o.jobs, "must be in [0, 256]");
+  if (o.jobs > 1 && liggghts)
+    throw InputError("--jobs: LIGGGHTS runs one point at a time over its MPI ranks (--np); run shards for more");
 }
 
 // A shard writes runs only; the merge runs nothing. Options that contradict either are refused.
@@ -71,6 +81,64 @@ std::string unfinished_message(const std::vector<calibrate::RunRecord>& missing,
   for (const auto& r : missing)
     m += "\n  " + r.id + "  " + r.cache_key + "  " + (r.message.empty() ? "not run" : r.message);
   return m;
+}
+
+// How many points run at once: --jobs, else as many one-point processes as the cores hold at
+// the runs' thread count, never more than the points nor when one process is asked for
+// (a shard, a merge, a listing, the cache alone).
+int jobs_for(const CampaignOptionsCli& o, const calibrate::CampaignDesign& design, bool one_process) {
+  if (one_process || o.engine != calibrate::embedded_engine_name) return 1;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, cores / std::max(1, design.run.threads));
+  return std::min(jobs, static_cast<int>(design.points.size()));
+}
+
+// Runs the design's points in `jobs` forked processes at once, process k taking shard k of
+// `jobs` into the one cache (the per-run locks keep them apart), and returns when all have
+// ended. std::runtime_error when one did not end well; what finished stays in the cache.
+void run_points_in_processes(const calibrate::CampaignDesign& design, const calibrate::CampaignSettings& base,
+                             const calibrate::DemEngine& engine, int jobs, bool quiet) {
+  std::fflush(nullptr);
+  std::vector<pid_t> children;
+  for (int k = 1; k <= jobs; ++k) {
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error("campaign: cannot start process " + std::to_string(k) + " of " + std::to_string(jobs));
+    if (pid > 0) {
+      children.push_back(pid);
+      continue;
+    }
+    int rc = 0;
+    try {
+      calibrate::CampaignSettings cs = base;
+      cs.on_run = [&](size_t done, size_t total, const calibrate::RunRecord& r) {
+        if (quiet) return;
+        std::fprintf(stdout, "[process %d: %zu/%zu] %-14s %-13s %s%s\n", k, done, total, r.id.c_str(),
+                     calibrate::run_status_name(r.status), r.cache_key.c_str(),
+                     r.message.empty() ? "" : ("  " + r.message).c_str());
+        std::fflush(stdout);
+      };
+      calibrate::run_campaign(calibrate::shard_of(design, {k, jobs}), cs, engine);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "vibcon: error: %s\n", e.what());
+      rc = 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "vibcon: failed: %s\n", e.what());
+      rc = 1;
+    }
+    std::fflush(nullptr);
+    ::_exit(rc);
+  }
+  std::string failed;
+  for (std::size_t k = 0; k < children.size(); ++k) {
+    int status = 0;
+    ::waitpid(children[k], &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      failed += (failed.empty() ? "" : ", ") + std::to_string(k + 1);
+  }
+  if (!failed.empty())
+    throw std::runtime_error("campaign: process " + failed + " of " + std::to_string(jobs) +
+                             " did not end well (its message is above); the runs that finished are in the cache, "
+                             "so running the campaign again goes on from there");
 }
 
 void run(const CampaignOptionsCli& o) {
@@ -109,6 +177,12 @@ void run(const CampaignOptionsCli& o) {
   cs.cache_dir = run_cache_directory_or_default(o.cache_dir);
   cs.retry_failed = o.retry_failed;
   cs.cached_only = o.cached_only || o.merge;
+  const int jobs = jobs_for(o, design, shard.has_value() || cs.cached_only);
+  if (jobs > 1) {
+    if (!o.quiet) std::printf("vibcon campaign: %d points at a time, one process each\n", jobs);
+    run_points_in_processes(design, cs, engine, jobs, o.quiet);
+    cs.retry_failed = false;  // a point that failed in its process just now is not run again here
+  }
   Progress progress(static_cast<double>(design.points.size()), "runs", o.quiet);
   cs.on_run = [&](size_t done, size_t total, const calibrate::RunRecord& r) {
     progress.update(static_cast<double>(done), r.id);
@@ -167,6 +241,9 @@ void register_campaign_command(CLI::App& app) {
   cmd->add_option("--engine", o->engine, "DEM engine: embedded (this program) or liggghts (LIGGGHTS through mpirun)")->capture_default_str();
   cmd->add_option("--np", o->ranks, "liggghts: MPI ranks per run, in [1, 4096] (default 2)");
   cmd->add_option("--threads", o->threads, "embedded: OpenMP threads per run (default: the campaign file's)");
+  cmd->add_option("--jobs", o->jobs,
+                  "embedded: points run at once, each in its own process, in [1, 256] (default: the cores over "
+                  "the threads per run)");
   cmd->add_option("--shard", o->shard,
                   "I/N: run only points I, I+N, I+2N, ... (I in 1..N, 1-based as SLURM_ARRAY_TASK_ID of "
                   "--array=1-N) into the cache; writes no dataset (see --merge)");

@@ -42,6 +42,10 @@ expect_refused "no MPI rank" "--np = 0: must be in \[1, 4096\]" \
   campaign "$work/one.toml" --engine liggghts --np 0 --cache "$work/out/cache" -o "$work/out/d.json"
 expect_refused "MPI ranks for the embedded engine" "--np: MPI ranks belong to --engine liggghts" \
   campaign "$work/one.toml" --np 2 --cache "$work/out/cache" -o "$work/out/d.json"
+expect_refused "campaign: negative --jobs" "--jobs" \
+  campaign "$work/one.toml" --jobs -1 --cache "$work/out/cache" -o "$work/out/d.json"
+expect_refused "campaign: --jobs with LIGGGHTS" "--jobs" \
+  campaign "$work/one.toml" --engine liggghts --jobs 2 --cache "$work/out/cache" -o "$work/out/d.json"
 expect_refused "OpenMP threads for LIGGGHTS" "--threads: OpenMP threads belong to the embedded engine" \
   campaign "$work/one.toml" --engine liggghts --threads 2 --cache "$work/out/cache" -o "$work/out/d.json"
 expect_refused "a periodic cell for LIGGGHTS" "point a-01, --engine liggghts: \[dem\] periodic = true" \

@@ -48,8 +48,18 @@ same_time_series() {  # every run of cache $1 has the time series of the same ru
 }
 
 t=$(now)
-"$vibcon" campaign c.toml --cache one -o one.json -q
+"$vibcon" campaign c.toml --cache one --jobs 1 -o one.json -q
 echo "one process, 4 points: $(elapsed "$t")"
+
+# --jobs 2: two processes at once, each a shard of the points, then the dataset as one process.
+t=$(now)
+"$vibcon" campaign c.toml --cache jobs --jobs 2 -o jobs.json > jobs.log
+echo "--jobs 2, 4 points: $(elapsed "$t")"
+grep -q "2 points at a time" jobs.log || fail "--jobs 2 did not say it runs 2 points at a time: $(cat jobs.log)"
+[ "$(grep -c '^\[process 1: .* ran ' jobs.log)" = 2 ] && [ "$(grep -c '^\[process 2: .* ran ' jobs.log)" = 2 ] \
+  || fail "--jobs 2 did not run two points in each process: $(cat jobs.log)"
+same_dataset one.json jobs.json || fail "the --jobs 2 dataset is not the one-process campaign's"
+same_time_series one jobs
 
 t=$(now)
 "$vibcon" campaign c.toml --cache shared --shard 1/2 > s1.log &
