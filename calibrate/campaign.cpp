@@ -1,14 +1,13 @@
 // The campaign loop with its run cache.
 #include "calibrate/campaign.hpp"
 
-#include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <optional>
 
 #include "calibrate/run_key.hpp"
+#include "core/folder_lock.hpp"
 #include "core/input_error.hpp"
 #include "core/provenance.hpp"
 #include "core/run_cache_directory.hpp"
@@ -58,7 +57,6 @@ DataPoint point_from_result(const CampaignPoint& p, const dem::DemResult& r) {
 namespace {
 
 constexpr const char* failed_file = "failed.json";
-constexpr const char* run_lock_file = "run.lock";
 
 nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(read_text_file(p.string()));
@@ -76,30 +74,6 @@ void share_settled_state(const fs::path& from, const fs::path& shared) {
   if (fs::is_directory(shared, ec)) fs::remove_all(shared, ec);
   fs::rename(partial, shared);
 }
-
-// An exclusive lock on a run's folder for as long as this process runs it: a second campaign
-// on the same cache skips the point instead of computing it twice (and writing the same files
-// at once). flock is released by the kernel when the holder dies, so a killed run leaves no
-// stale lock behind.
-class RunLock {
- public:
-  explicit RunLock(const fs::path& dir) {
-    fs::create_directories(dir);
-    fd_ = ::open((dir / run_lock_file).c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error("cannot open the run lock in " + dir.string());
-    held_ = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
-  }
-  ~RunLock() {
-    if (fd_ >= 0) ::close(fd_);  // releases the lock
-  }
-  RunLock(const RunLock&) = delete;
-  RunLock& operator=(const RunLock&) = delete;
-  bool held() const { return held_; }
-
- private:
-  int fd_ = -1;
-  bool held_ = false;
-};
 
 }  // namespace
 
@@ -130,7 +104,7 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
     } else if (settings.cached_only) {
       rec.status = RunStatus::NotRun;
       rec.message = fs::exists(dir / dem::checkpoint_file) ? "in progress (checkpoint kept)" : "";
-    } else if (const RunLock lock(dir); !lock.held()) {
+    } else if (const FolderLock lock(dir); !lock.held()) {
       rec.status = RunStatus::NotRun;
       rec.message = "running in another process";
     } else if (fs::exists(dir / dem::result_file)) {
@@ -142,6 +116,7 @@ CampaignOutcome run_campaign(const CampaignDesign& design, const CampaignSetting
       dem::RunOptions o = design.run;
       o.output_dir = dir.string();
       o.quiet = true;
+      o.folder_locked = true;  // this campaign holds the run's lock
       o.resume = fs::exists(dir / dem::checkpoint_file);
       const fs::path shared_bed = cache / "settled" / engine.settled_name(p.scenario, design.settings, o.seed);
       if (!o.resume && fs::exists(shared_bed)) o.settled_path = shared_bed.string();

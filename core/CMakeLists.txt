@@ -5,6 +5,7 @@ add_library(vibcon_core
   design_variables.cpp
   drive.cpp
   environment.cpp
+  folder_lock.cpp
   fin_profile.cpp
   input_error.cpp
   json_difference.cpp

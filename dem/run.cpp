@@ -8,8 +8,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
+#include "core/folder_lock.hpp"
 #include "core/input_error.hpp"
 #include "core/metrics.hpp"
 #include "core/progress.hpp"
@@ -305,6 +307,12 @@ DemResult run_dem(const Scenario& s, const DemSettings& d, const RunOptions& o) 
   // plus a fall from a fin tip).
   checked_time_step(s, d, std::max(hopper_top, drop_height(s)));
 
+  std::optional<FolderLock> lock;
+  if (!o.folder_locked) {
+    lock.emplace(dir);
+    if (!lock->held())
+      throw InputError("output directory " + o.output_dir + ": another vibcon process is running in it");
+  }
   fs::create_directories(dir);
   remove_stale_partial_files(dir);  // a run killed mid-write left them; this run writes its own
   if (o.vtk_interval_s > 0.0) fs::create_directories(dir / "vtk");

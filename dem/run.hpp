@@ -25,13 +25,14 @@ struct RunOptions {
   bool resume = false;                 // continue output_dir/checkpoint.bin
   std::string settled_path;            // start from this settled state instead of settling
   bool quiet = false;
+  bool folder_locked = false;          // the caller holds output_dir's lock (a campaign)
 };
 
 void validate(const RunOptions& o);
 
 // Runs and returns the result (also written to output_dir/result.json).
-// InputError for bad input (nothing written); BlowUp or std::runtime_error if the run fails
-// (the last good checkpoint is kept).
+// InputError for bad input (nothing written) or an output folder another process runs in;
+// BlowUp or std::runtime_error if the run fails (the last good checkpoint is kept).
 DemResult run_dem(const Scenario& s, const DemSettings& d, const RunOptions& o);
 
 // The hash a settled state is saved under: everything but the drive and the measurement

@@ -14,6 +14,7 @@
 #include "core/input_error.hpp"
 #include "dem/checkpoint.hpp"
 #include "dem/preparation.hpp"
+#include "core/folder_lock.hpp"
 #include "dem/run.hpp"
 #include "dem/system.hpp"
 #include "dem/time_step.hpp"
@@ -173,6 +174,21 @@ TEST_CASE("bad DEM input is refused before anything is written") {
     CHECK_THROWS_AS(run_dem(s, small_settings(), o), InputError);
   }
   CHECK_FALSE(fs::exists(dir));
+}
+
+TEST_CASE("a run into a folder another process runs in is refused, and one whose caller holds the lock runs") {
+  const fs::path dir = fresh_dir("locked");
+  const FolderLock other(dir);  // a second open of the lock file conflicts even in one process
+  REQUIRE(other.held());
+  CHECK_THROWS_WITH(run_dem(small_scenario(), small_settings(), options(dir, 2e-4, 1)),
+                    Catch::Contains("another vibcon process is running in it"));
+  CHECK_FALSE(fs::exists(dir / checkpoint_file));
+  CHECK_FALSE(fs::exists(dir / settled_file));
+  RunOptions held = options(dir, 2e-4, 1);
+  held.folder_locked = true;  // as a campaign, which holds its run's lock
+  held.settled_path = (reference_run() / settled_file).string();
+  run_dem(small_scenario(), small_settings(), held);
+  CHECK(fs::exists(dir / result_file));
 }
 
 TEST_CASE("a periodic-cell run reports the bed's own particle count") {
