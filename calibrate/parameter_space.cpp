@@ -34,18 +34,6 @@ ParameterValues ParameterSpace::values(const std::vector<double>& u) const {
 
 namespace {
 
-const FreeParameter& declared(const std::vector<FreeParameter>& params, const Model& m,
-                              const std::string& name, const std::string& option) {
-  auto it = std::find_if(params.begin(), params.end(), [&](const FreeParameter& p) { return p.name == name; });
-  if (it == params.end()) {
-    std::string known;
-    for (const auto& p : params) known += (known.empty() ? "" : ", ") + p.name;
-    throw InputError(option + " " + name + ": " + m.name() + " has no such parameter; it has " +
-                     (known.empty() ? "none" : known));
-  }
-  return *it;
-}
-
 std::pair<std::string, std::string> split(const std::string& item, char sep, const std::string& option,
                                           const std::string& form) {
   const auto at = item.find(sep);
@@ -70,7 +58,7 @@ ParameterSpace make_parameter_space(const Model& model, const std::vector<std::s
       if (p.fitted()) names.push_back(p.name);
   for (const auto& item : fixed) {
     const auto [name, text] = split(item, '=', "--fix", "NAME=VALUE");
-    const FreeParameter& p = declared(params, model, name, "--fix");
+    const FreeParameter p = find_parameter(model, name, "--fix");
     const double v = parse_parameter_value(p, text, "--fix " + name);
     require_in_closed("--fix " + name, v, p.lower, p.upper);
     if (!p.fitted()) resolve_parameters(model, {{name, v}});  // a whole number or a switch
@@ -80,7 +68,7 @@ ParameterSpace make_parameter_space(const Model& model, const std::vector<std::s
       throw InputError("--fix " + name + ": also named in --free");
   }
   for (const auto& name : names) {
-    const FreeParameter& p = declared(params, model, name, "--free");
+    const FreeParameter p = find_parameter(model, name, "--free");
     if (!p.fitted())
       throw InputError("--free " + name + ": " +
                        (p.kind == ParameterKind::Switch ? std::string("a switch") : std::string("only whole values are valid")) +
@@ -97,7 +85,7 @@ ParameterSpace make_parameter_space(const Model& model, const std::vector<std::s
     const auto [lo_text, hi_text] = split(range, ':', "--bounds " + name, "LOWER:UPPER");
     auto it = std::find_if(space.free.begin(), space.free.end(), [&](const FreeSpec& f) { return f.name == name; });
     if (it == space.free.end()) throw InputError("--bounds " + name + ": not a free parameter of this fit");
-    const FreeParameter& p = declared(params, model, name, "--bounds");
+    const FreeParameter p = find_parameter(model, name, "--bounds");
     const double lo = parse_finite_number("--bounds " + name + " lower", lo_text);
     const double hi = parse_finite_number("--bounds " + name + " upper", hi_text);
     std::ostringstream why;

@@ -83,6 +83,14 @@ std::string unfinished_message(const std::vector<calibrate::RunRecord>& missing,
   return m;
 }
 
+// One run's line: "[done/total] id status key  message", with a prefix naming its process.
+void print_run_line(const std::string& prefix, size_t done, size_t total, const calibrate::RunRecord& r) {
+  std::fprintf(stdout, "[%s%zu/%zu] %-14s %-13s %s%s\n", prefix.c_str(), done, total, r.id.c_str(),
+               calibrate::run_status_name(r.status), r.cache_key.c_str(),
+               r.message.empty() ? "" : ("  " + r.message).c_str());
+  std::fflush(stdout);
+}
+
 // How many points run at once: --jobs, else as many one-point processes as the cores hold at
 // the runs' thread count, never more than the points nor when one process is asked for
 // (a shard, a merge, a listing, the cache alone).
@@ -111,11 +119,7 @@ void run_points_in_processes(const calibrate::CampaignDesign& design, const cali
     try {
       calibrate::CampaignSettings cs = base;
       cs.on_run = [&](size_t done, size_t total, const calibrate::RunRecord& r) {
-        if (quiet) return;
-        std::fprintf(stdout, "[process %d: %zu/%zu] %-14s %-13s %s%s\n", k, done, total, r.id.c_str(),
-                     calibrate::run_status_name(r.status), r.cache_key.c_str(),
-                     r.message.empty() ? "" : ("  " + r.message).c_str());
-        std::fflush(stdout);
+        if (!quiet) print_run_line("process " + std::to_string(k) + ": ", done, total, r);
       };
       calibrate::run_campaign(calibrate::shard_of(design, {k, jobs}), cs, engine);
     } catch (const InputError& e) {
@@ -186,11 +190,7 @@ void run(const CampaignOptionsCli& o) {
   Progress progress(static_cast<double>(design.points.size()), "runs", o.quiet);
   cs.on_run = [&](size_t done, size_t total, const calibrate::RunRecord& r) {
     progress.update(static_cast<double>(done), r.id);
-    if (o.quiet) return;
-    std::fprintf(stdout, "[%zu/%zu] %-14s %-13s %s%s\n", done, total, r.id.c_str(),
-                 calibrate::run_status_name(r.status), r.cache_key.c_str(),
-                 r.message.empty() ? "" : ("  " + r.message).c_str());
-    std::fflush(stdout);
+    if (!o.quiet) print_run_line("", done, total, r);
   };
   auto out = calibrate::run_campaign(design, cs, engine);
   progress.finish();

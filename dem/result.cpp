@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "core/json_fields.hpp"
 #include "core/text_file.hpp"
 #include "dem/period_stats.hpp"
 
@@ -56,6 +57,9 @@ nlohmann::json to_json(const DemResult& r) {
       {"scenario", r.scenario},
       {"provenance", r.provenance},
   };
+  // The provenance names the engine as the result does (readers of older files look there).
+  j["provenance"]["engine"] = r.engine;
+  if (r.liggghts) j["provenance"]["engine_version"] = r.engine_version;
   if (r.repose_angle_deg) j["repose_angle_deg"] = *r.repose_angle_deg;
   if (r.settle_wall_time_s) j["settle_wall_time_s"] = *r.settle_wall_time_s;
   if (r.liggghts) {
@@ -67,38 +71,9 @@ nlohmann::json to_json(const DemResult& r) {
   return j;
 }
 
-namespace {
-
-// Reads keys of one result object, naming the file and the key when one is missing or of the
-// wrong type.
-struct Fields {
-  const nlohmann::json& j;
-  const std::string& where;
-
-  const nlohmann::json& at(const char* key) const {
-    if (!j.contains(key)) throw std::runtime_error(where + ": DEM result without \"" + key + "\"");
-    return j.at(key);
-  }
-  template <class T>
-  T get(const char* key) const {
-    try {
-      return at(key).get<T>();
-    } catch (const nlohmann::json::exception&) {
-      throw std::runtime_error(where + ": DEM result key \"" + key + "\" holds " + at(key).dump() +
-                               ", not the expected type");
-    }
-  }
-  template <class T>
-  T get_or(const char* key, T fallback) const {
-    return j.contains(key) ? get<T>(key) : fallback;
-  }
-};
-
-}  // namespace
-
 DemResult dem_result_from_json(const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw std::runtime_error(where + ": a DEM result must be a JSON object");
-  const Fields f{j, where};
+  const JsonFields f{j, where, "DEM result"};
   DemResult r;
   const nlohmann::json& prov = f.at("provenance");
   // Results written before the engine was a key of their own name it in their provenance.

@@ -165,7 +165,6 @@ DemResult embedded_result(const Scenario& s, const DemSettings& d, const RunOpti
   r.dem_settings = settings_to_json(d);
   r.scenario = scenario_to_json(s);
   r.provenance = provenance(s, o.seed);
-  r.provenance["engine"] = embedded_engine_name;
   return r;
 }
 

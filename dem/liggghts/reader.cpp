@@ -319,8 +319,6 @@ DemResult read_case(const fs::path& dir) {
   r.dem_settings = in.settings;
   r.scenario = scenario_to_json(s);
   r.provenance = provenance(s, in.c.value("seed", std::uint64_t{1}));
-  r.provenance["engine"] = liggghts_engine_name;
-  r.provenance["engine_version"] = log.version;
   write_dem_result(dir, r);
   return r;
 }
