@@ -14,6 +14,11 @@ option(VIBCON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(VIBCON_BUILD_TESTS "Build the Catch2 test suite" ON)
 
 option(VIBCON_WERROR "Treat compiler warnings as errors (CI builds with it)" OFF)
+# Most of a clean build's time is the same header-only libraries (CLI11, nlohmann-json, toml11,
+# Eigen) parsed and their inline code generated again in every file; compiling each library's
+# files a batch at a time does that once per batch (docs/building.md has the figures). Turn it
+# off for quicker rebuilds of one edited file.
+option(VIBCON_UNITY_BUILD "Compile each library's sources in batches (faster clean builds)" ON)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports -Wrestrict on std::string concatenation inside libstdc++'s own char_traits at
@@ -64,6 +69,14 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/cli/predict_command.cpp)
   add_subdirectory(cli)
 endif()
 add_subdirectory(bench)
+
+if(VIBCON_UNITY_BUILD)
+  foreach(library vibcon_core vibcon_models vibcon_dem vibcon_dem_liggghts vibcon_calibrate vibcon_optimize vibcon_cli)
+    if(TARGET ${library})
+      set_target_properties(${library} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+    endif()
+  endforeach()
+endif()
 
 if(VIBCON_BUILD_TESTS)
   find_package(Catch2 REQUIRED)

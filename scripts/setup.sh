@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(build-essential cmake git pkg-config libeigen3-dev libnlopt-cxx-dev libsundials-dev
+packages=(build-essential cmake ninja-build git pkg-config libeigen3-dev libnlopt-cxx-dev libsundials-dev
           libcli11-dev catch2 nlohmann-json3-dev libtoml11-dev gnuplot-nox)
 if [ "${VIBCON_WITH_LIGGGHTS:-0}" = 1 ]; then packages+=(liggghts openmpi-bin); fi
 
@@ -23,7 +23,11 @@ fi
 
 build_dir=${1:-build}
 shift || true
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+# Ninja keeps both cores busy across the libraries (make waits for each library before the
+# next); a folder configured before keeps its generator.
+generator=()
+[ -f "$build_dir/CMakeCache.txt" ] || generator=(-G Ninja)
+cmake -S . -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 # VIBCON_TARGET=vibcon builds the command alone (the quick start); the default builds the tests
 # and benchmarks too.
 cmake --build "$build_dir" -j "$(nproc)" ${VIBCON_TARGET:+--target "$VIBCON_TARGET"}
