@@ -14,6 +14,7 @@ add_library(vibcon_dem
   settings_table.cpp
   system.cpp
   time_step.cpp
+  vtk_reader.cpp
   vtk_writer.cpp
   walls.cpp)
 target_link_libraries(vibcon_dem PUBLIC vibcon_core OpenMP::OpenMP_CXX)

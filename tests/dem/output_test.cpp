@@ -12,6 +12,7 @@
 
 #include "core/units.hpp"
 #include "dem/preparation.hpp"
+#include "dem/vtk_reader.hpp"
 #include "dem/vtk_writer.hpp"
 #include "dem_test_support.hpp"
 
@@ -89,6 +90,37 @@ TEST_CASE("the particle snapshot holds every particle's position, radius, veloci
   }
 }
 
+TEST_CASE("the VTK reader gives back the snapshot's positions, radii and velocities, and refuses a cut file") {
+  const Scenario s = test_scenario(9.8);
+  auto sys = make_system(s, 1e-8);
+  add_particle(*sys, {1e-3, 0.0, 0.2e-3}, {0.01, -0.02, 0.03}, 0.05e-3);
+  add_particle(*sys, {-2e-3, 1e-3, 0.5e-3}, {0.0, 0.0, -0.1}, 0.045e-3);
+  sys->initialise();
+  const auto dir = scratch_dir("reader");
+  write_particles_vtk(dir / "p.vtk", *sys);
+  const VtkPoints v = read_vtk_points(dir / "p.vtk");
+  const Particles& p = sys->particles();
+  REQUIRE(v.points.size() == p.size());
+  REQUIRE(v.scalars.at("radius").size() == p.size());
+  REQUIRE(v.vectors.at("velocity").size() == p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    CHECK(v.points[i][0] == Approx(p.x[i]).epsilon(1e-8));
+    CHECK(v.points[i][2] == Approx(p.z[i]).epsilon(1e-8));
+    CHECK(v.scalars.at("radius")[i] == Approx(p.radius[i]).epsilon(1e-8));
+    CHECK(v.scalars.at("id")[i] == p.id[i]);
+    CHECK(v.vectors.at("velocity")[i][0] == Approx(p.vx[i]).margin(1e-12));
+  }
+  // The same file cut in the middle of its velocities.
+  std::ifstream in(dir / "p.vtk");
+  std::stringstream whole;
+  whole << in.rdbuf();
+  const std::string text = whole.str();
+  std::ofstream(dir / "cut.vtk") << text.substr(0, text.find("VECTORS velocity") + 30);
+  CHECK_THROWS_WITH(read_vtk_points(dir / "cut.vtk"), Catch::Contains("cut.vtk") && Catch::Contains("velocity"));
+  std::ofstream(dir / "not.vtk") << "hello\n";
+  CHECK_THROWS_WITH(read_vtk_points(dir / "not.vtk"), Catch::Contains("not a VTK legacy file"));
+}
+
 TEST_CASE("the contact network has one line per touching pair carrying the Hertz force") {
   const Scenario s = test_scenario(0.0);
   auto sys = make_system(s, 1e-8);
@@ -136,6 +168,10 @@ TEST_CASE("the trough snapshot lies on the fin profile at the trough's displacem
   // 9 significant digits in the file: ~1e-12 m in x, times the steep face's slope.
   CHECK(max_err < 1e-10);
   CHECK(f.count_of("POLYGONS") == n / 2 - 1);
+  // The reader skips the polygons and gives the same points.
+  const VtkPoints v = read_vtk_points(dir / "t.vtk");
+  REQUIRE(v.points.size() == n);
+  CHECK(v.points[n - 1][2] == Approx(pts[3 * (n - 1) + 2]).margin(1e-15));
 }
 
 TEST_CASE("a size distribution gives radii spread uniformly over its range and no overlaps") {
