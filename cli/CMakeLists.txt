@@ -8,6 +8,7 @@ add_library(vibcon_cli STATIC
   compare_command.cpp
   correct_command.cpp
   dem_command.cpp
+  dem_snapshot_plot.cpp
   dem_liggghts.cpp
   facts_command.cpp
   model_options.cpp
@@ -16,10 +17,14 @@ add_library(vibcon_cli STATIC
   option_suggestion.cpp
   optimize_command.cpp
   predict_command.cpp
+  report_command.cpp
+  report_inputs.cpp
+  report_page.cpp
   result_output.cpp
   gnuplot.cpp
   scenario_options.cpp
   sweep_command.cpp
+  sweep_csv.cpp
   sweep_plot.cpp
   verify_command.cpp
 )

@@ -48,6 +48,7 @@ int run_vibcon(int argc, char** argv) {
   register_correct_command(app);
   register_cache_command(app);
   register_facts_command(app);
+  register_report_command(app);
 
   try {
     app.parse(argc, argv);

@@ -17,5 +17,6 @@ void register_verify_command(CLI::App& app);
 void register_correct_command(CLI::App& app);
 void register_cache_command(CLI::App& app);
 void register_facts_command(CLI::App& app);
+void register_report_command(CLI::App& app);
 
 }  // namespace vibcon::cli

@@ -15,8 +15,9 @@ struct PlotFiles {
 };
 
 // `body` is the gnuplot script after the terminal and output lines; `data` files it reads
-// must exist. Renders to prefix.png and prefix.svg.
+// must exist. Renders to prefix.png and prefix.svg (the SVG alone without `with_png`; png is
+// then empty).
 PlotFiles render_plot(const std::string& prefix, const std::string& body, int width_px = 900,
-                      int height_px = 640);
+                      int height_px = 640, bool with_png = true);
 
 }  // namespace vibcon::cli

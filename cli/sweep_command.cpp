@@ -9,19 +9,18 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iomanip>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/gnuplot.hpp"
 #include "cli/model_options.hpp"
 #include "cli/scenario_options.hpp"
+#include "cli/sweep_csv.hpp"
 #include "cli/sweep_plot.hpp"
 #include "core/data_paths.hpp"
 #include "core/design_variables.hpp"
 #include "core/input_error.hpp"
 #include "core/progress.hpp"
-#include "core/provenance.hpp"
 #include "core/text_file.hpp"
 #include "core/toml_reader.hpp"
 #include "core/units.hpp"
@@ -79,35 +78,6 @@ std::vector<SweepAxis> build_axes(const SweepOptionsCli& o) {
   return axes;
 }
 
-void write_csv(const std::string& path, const std::vector<SweepAxis>& axes,
-               const std::vector<SweepPoint>& points, const std::vector<Prediction>& preds,
-               const Scenario& base, const std::string& model, const std::string& preset,
-               const std::string& calibration, const std::optional<CalibratedRange>& range) {
-  AtomicFile f(path);
-  auto& out = f.stream();
-  auto prov = provenance(base, 0);
-  prov["model"] = model;
-  prov["calibration"] = calibration;
-  if (!preset.empty()) prov["preset"] = preset;
-  for (const auto& [k, v] : prov.items())
-    out << "# " << k << ": " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
-  for (const auto& a : axes) out << a.variable << ",";
-  out << "gamma,v_c_mm_s,standard_error_mm_s,period_spread_mm_s,flow_state,r_c_per_s,"
-         "tips_per_period,steady,periods" << (range ? ",in_calibrated_range" : "") << "\n";
-  out << std::setprecision(8);
-  for (size_t i = 0; i < points.size(); ++i) {
-    for (double v : points[i].values) out << v << ",";
-    const Prediction& p = preds[i];
-    out << p.vibration_strength << "," << units::m_to_mm(p.conveying_velocity_m_s) << ","
-        << units::m_to_mm(p.standard_error_m_s) << "," << units::m_to_mm(p.period_spread_m_s)
-        << "," << state_number(p.state) << "," << p.conveying_rate_per_s << ","
-        << p.tips_crossed_per_period << "," << (p.steady ? 1 : 0) << "," << p.periods_simulated;
-    if (range) out << "," << (outside_range_by_similarity(*range, points[i].scenario).empty() ? 1 : 0);
-    out << "\n";
-  }
-  f.commit();
-}
-
 void run(const SweepOptionsCli& o) {
   require_writable_output("--output", o.output);
   if (!o.plot_prefix.empty()) require_writable_output("--plot", o.plot_prefix + ".png");
@@ -136,12 +106,12 @@ void run(const SweepOptionsCli& o) {
 
   const std::string& calibration = choice.calibration;
   const std::optional<CalibratedRange>& range = choice.range;
-  write_csv(o.output, axes, points, preds, base, model.name(), o.preset, calibration, range);
+  write_sweep_csv(o.output, axes, points, preds, base, {model.name(), o.preset, calibration}, range);
   std::string plot_note;
   if (!o.no_plot) {
     SweepPlotInput in{axes, points, preds, base, o.output, o.plot_metric,
                       "vibcon sweep: " + model.name() + " model, " + base.name + (o.preset.empty() ? "" : " (" + o.preset + ")"),
-                      range, {}};
+                      range, {}, std::nullopt};
     if (varying.size() >= 2) in.facts = facts_in_plane(base, varying[0], varying[1]);
     std::string why_none;
     std::string prefix = o.plot_prefix;

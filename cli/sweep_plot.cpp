@@ -94,6 +94,11 @@ std::string line_script(const SweepPlotInput& in, size_t axis) {
   s += "set key off\nset grid\nset xrange [" + num(x0) + ":" + num(x1) + "]\n";
   s += "set xlabel '" + axis_label(in.axes[axis].variable) + "' noenhanced\nset ylabel '" +
        std::string(rate ? "R_c [1/s]" : "v_c [mm/s]") + "' noenhanced\nset xzeroaxis lt -1\n";
+  if (in.marked_design) {
+    const std::string x = num(get_design_variable(*in.marked_design, in.axes[axis].variable));
+    s += "set arrow from " + x + ", graph 0 to " + x + ", graph 1 nohead dashtype 2 lw 2 lc rgb 'black'\n";
+    s += "set label 'design' at " + x + ", graph 0.95 offset char 0.5,0 tc rgb 'black'\n";
+  }
   if (rate)
     s += "plot '" + in.csv_path + "' using " + std::to_string(cx) + ":" + std::to_string(c.rc) + " with linespoints lw 2 pt 7\n";
   else
@@ -125,18 +130,25 @@ Overlays plane_overlays(const SweepPlotInput& in, const SweepAxis& ax, const Swe
       o.settings += "set object 1 rect from " + num(rx->lower) + "," + num(ry->lower) + " to " + num(rx->upper) + "," +
                     num(ry->upper) + " front fillstyle empty border lc rgb 'black' dashtype 2 lw 2\n";
   }
-  int label = 0;
+  int label = 0, facts_drawn = 0;
   for (const FactMark& f : in.facts) {
     if (third_axis) break;  // the facts lie in the base's plane only
     if (f.x < view.x0 || f.x > view.x1 || f.y < view.y0 || f.y > view.y1) continue;
+    ++facts_drawn;
     o.settings += "set label " + std::to_string(++label) + " \"" + state_label(f.states) + "\" at " + num(f.x) + "," +
                   num(f.y) + " front point pt 6 ps 2 lw 2 lc rgb 'black' offset char 0.8,0.8 tc rgb 'black' font ',10'\n";
+  }
+  if (in.marked_design && !third_axis) {
+    const double x = get_design_variable(*in.marked_design, ax.variable), y = get_design_variable(*in.marked_design, ay.variable);
+    o.settings += "set label " + std::to_string(++label) + " '' at " + num(x) + "," + num(y) +
+                  " front point pt 3 ps 3 lw 3 lc rgb '#00a000'\n";
+    o.key_entries += ", 1/0 with points pt 3 ps 3 lw 3 lc rgb '#00a000' title 'the design'";
   }
   const Columns c = columns_of(in);
   if (c.in_range)
     o.key_entries += ", '' using (" + row + " && $" + std::to_string(c.in_range) + " == 0 ? $" + cx + " : 1/0):" + cy +
                      " with points pt 2 ps 0.8 lc rgb 'black' title 'outside the calibrated range'";
-  if (label) o.key_entries += ", 1/0 with points pt 6 ps 2 lw 2 lc rgb 'black' title \"the paper's experiment (its state)\"";
+  if (facts_drawn) o.key_entries += ", 1/0 with points pt 6 ps 2 lw 2 lc rgb 'black' title \"the paper's experiment (its state)\"";
   if (box) o.key_entries += ", 1/0 with lines dashtype 2 lw 2 lc rgb 'black' title 'calibrated range'";
   return o;
 }

@@ -32,6 +32,9 @@ struct SweepPlotInput {
   std::string title;           // model and scenario
   std::optional<CalibratedRange> range;
   std::vector<FactMark> facts;  // for the first two varying axes, in their units
+  // A design to show in the plane (a star on the maps, a dashed line on a line plot): the one
+  // `vibcon report` is about.
+  std::optional<Scenario> marked_design;
 };
 
 struct PlannedPlot {

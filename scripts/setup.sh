@@ -2,12 +2,14 @@
 # Installs the Debian packages vibcon needs, only those missing (idempotent), then configures
 # and builds. Usage: scripts/setup.sh [build-dir] [extra cmake args...]
 #   VIBCON_WITH_LIGGGHTS=1 also installs LIGGGHTS and Open MPI for the scale-out engine.
+#   VIBCON_WITH_BROWSER=1 also installs the headless browser the report's test opens pages in.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build git pkg-config libeigen3-dev libnlopt-cxx-dev libsundials-dev
           libcli11-dev catch2 nlohmann-json3-dev libtoml11-dev gnuplot-nox)
 if [ "${VIBCON_WITH_LIGGGHTS:-0}" = 1 ]; then packages+=(liggghts openmpi-bin); fi
+if [ "${VIBCON_WITH_BROWSER:-0}" = 1 ]; then packages+=(chromium-headless-shell); fi
 
 missing=()
 for p in "${packages[@]}"; do

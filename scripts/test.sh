@@ -5,5 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${1:-build}
 shift || true
-scripts/setup.sh "$build_dir" "$@"
+# The tests open vibcon's HTML report in a headless browser.
+VIBCON_WITH_BROWSER=1 scripts/setup.sh "$build_dir" "$@"
 ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"

@@ -31,3 +31,14 @@ add_test(NAME cli_dem_killed_and_resumed_is_bit_identical
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dem_kill_resume.sh $<TARGET_FILE:vibcon>)
 set_tests_properties(cli_dem_killed_and_resumed_is_bit_identical
   PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+add_test(NAME cli_report_page_holds_the_prediction_and_refuses_bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report.sh $<TARGET_FILE:vibcon>)
+# Needs chromium-headless-shell (scripts/test.sh installs it); skipped (exit 77) without it.
+# The screenshot of the page is left in the build folder as the test's output.
+add_test(NAME cli_report_opens_in_a_headless_browser_with_every_figure_drawn
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser.sh $<TARGET_FILE:vibcon>
+          ${PROJECT_BINARY_DIR}/test-output/report-screenshot.png)
+set_tests_properties(cli_report_page_holds_the_prediction_and_refuses_bad_input
+  PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+set_tests_properties(cli_report_opens_in_a_headless_browser_with_every_figure_drawn
+  PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data" SKIP_RETURN_CODE 77)

@@ -1,5 +1,5 @@
 // Fuzzing the command line: seeded argument lists for vibcon's commands (predict, sweep,
-// compare, facts, models, and the DEM, campaign, calibration and optimisation commands with a
+// compare, facts, models, and the DEM, campaign, calibration, optimisation and report commands with a
 // value they must refuse), each run as the vibcon program itself (cli/app.hpp) in a forked
 // child, in an empty folder of its own, with its output captured. Outcomes:
 //   refused   exit 2, "vibcon: error:" naming an option or a field, and nothing written
@@ -148,6 +148,8 @@ std::vector<Command> commands() {
       {"campaign", {{"--shard", {"0/2", "3/2", "x"}}, {"-o", {"d.json"}}}, true},
       {"calibrate", {{"--model", {"nope"}}, {"-d", {"missing.json"}}, {"--free", {"nope"}}}, true},
       {"verify", {{"-d", {"missing.json", ""}}, {"--model", {"nope"}}}, true},
+      {"report", {{"--span", {"0", "-1", "nan", "2"}}, {"--map-points", {"2", "0", "11"}}, {"-o", {"r.html", "no/such/dir/r.html"}},
+                  {"--dem", {"missing"}}, {"--amplitude-mm", {"-1", "0.4"}}}, true},
   };
 }
 
