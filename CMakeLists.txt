@@ -58,6 +58,9 @@ add_custom_target(vibcon_version_header
     -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/vibcon_version.hpp)
 
+# Static libraries link nothing, so one library's files need not wait for another's archive:
+# both cores stay busy from the first file to the last.
+set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 add_subdirectory(core)
 add_subdirectory(models)
 foreach(layer dem calibrate optimize)

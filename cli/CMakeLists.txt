@@ -30,6 +30,10 @@ add_library(vibcon_cli STATIC
 )
 target_link_libraries(vibcon_cli PUBLIC vibcon_models vibcon_optimize vibcon_dem_liggghts vibcon_calibrate
   CLI11::CLI11 OpenMP::OpenMP_CXX)
+# The commands parse options, call the libraries and print: none of the numerical work is here,
+# and -O1 halves their compile time (CLI11's header-only code is most of it), so a clean build
+# of the command stays under 2 minutes on 2 cores. The libraries keep the build type's level.
+target_compile_options(vibcon_cli PRIVATE -O1)
 add_executable(vibcon main.cpp)
 target_link_libraries(vibcon PRIVATE vibcon_cli)
 install(TARGETS vibcon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
