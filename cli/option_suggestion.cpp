@@ -66,6 +66,42 @@ std::vector<std::string> long_options(const CLI::App& command) {
   return names;
 }
 
+namespace {
+
+// "--frequency-hz" -> {"--frequencies-hz", "--frequency-hzs"}: each word made plural in turn,
+// the names under which a command takes a list of what the option gives one of.
+std::vector<std::string> plural_forms(const std::string& option) {
+  std::vector<std::string> forms;
+  for (size_t start = 2; start < option.size();) {
+    size_t end = option.find('-', start);
+    if (end == std::string::npos) end = option.size();
+    const std::string word = option.substr(start, end - start);
+    const bool y = word.size() > 1 && word.back() == 'y';
+    const std::string plural = y ? word.substr(0, word.size() - 1) + "ies" : word + "s";
+    forms.push_back(option.substr(0, start) + plural + option.substr(end));
+    start = end + 1;
+  }
+  return forms;
+}
+
+// For an option of one value given a list or a range ("--amplitude-mm 0.1:1:0.1" on sweep),
+// the command's option that takes the list.
+std::string list_option_hints(const std::vector<std::string>& known, const std::vector<std::string>& arguments) {
+  std::string out;
+  for (size_t i = 0; i + 1 < arguments.size(); ++i) {
+    const std::string& given = arguments[i];
+    const std::string& value = arguments[i + 1];
+    if (std::find(known.begin(), known.end(), given) == known.end()) continue;
+    if (value.find(':') == std::string::npos && value.find(',') == std::string::npos) continue;
+    for (const std::string& plural : plural_forms(given))
+      if (std::find(known.begin(), known.end(), plural) != known.end())
+        out += "vibcon: " + given + " takes one value; a list or a range goes to " + plural + " (" + plural + " " + value + ")\n";
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string option_suggestions(const CLI::App& app, const std::vector<std::string>& arguments) {
   const CLI::App* command = innermost_command(app);
   const std::vector<std::string> known = long_options(*command);
@@ -82,7 +118,7 @@ std::string option_suggestions(const CLI::App& app, const std::vector<std::strin
     for (size_t i = 0; i < close.size(); ++i) out += (i ? (i + 1 == close.size() ? " or " : ", ") : "") + close[i];
     out += "?\n";
   }
-  return out;
+  return out + list_option_hints(known, arguments);
 }
 
 }  // namespace vibcon::cli

@@ -16,7 +16,9 @@ std::vector<std::string> closest_options(const std::vector<std::string>& known, 
 std::vector<std::string> long_options(const CLI::App& command);
 
 // One line per unknown long option among `arguments` naming the closest options of the command
-// that was being parsed (the innermost subcommand given); empty when nothing is close.
+// that was being parsed (the innermost subcommand given), and one per option of one value given
+// a list or range where the command has the option of the list (--amplitude-mm 0.1:1:0.1 on
+// sweep: --amplitudes-mm); empty when there is nothing to suggest.
 std::string option_suggestions(const CLI::App& app, const std::vector<std::string>& arguments);
 
 }  // namespace vibcon::cli

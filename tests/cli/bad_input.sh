@@ -118,6 +118,8 @@ expect_rejected "unknown preset lists the presets" "table1-no1, table1-no2" swee
 # A misspelled flag names the nearest options; a model refuses an input it cannot use.
 expect_refused "flag without its unit" "did you mean --amplitude-mm" predict --amplitude 0.4
 expect_refused "flag with a typing slip" "did you mean --frequency-hz" predict --frequncy-hz 30
+expect_refused "a range to the option of one value" "a list or a range goes to --amplitudes-mm" sweep --amplitude-mm 0.1:1:0.1
+expect_refused "a list to the option of one value" "a list or a range goes to --frequencies-hz" sweep --frequency-hz 30,40
 expect_refused "oblique with a fixed normal motion" "normal_amplitude_ratio" predict -m oblique --normal-ratio 0.2
 # Optimize: bad designs are refused before any search and leave no history or plot.
 expect_optimize_rejected() {
