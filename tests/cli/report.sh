@@ -47,7 +47,7 @@ grep -q "No error band" params.html || fail "an error band claimed for parameter
 grep -q "No parity plot" params.html || fail "a parity plot claimed for parameters the record did not verify"
 
 # A DEM run of the design, with snapshots.
-dem=(dem --particles 300 --hopper-radius-mm 0.8 --threads 1 --duration-s 0.05 --vtk-interval-s 0.025 -q -o demrun)
+dem=(dem --particles 120 --hopper-radius-mm 0.6 --threads 1 --duration-s 0.03 --vtk-interval-s 0.015 -q -o demrun)
 "$vibcon" "${dem[@]}" >dem.log 2>&1 || { cat dem.log; fail "the DEM run"; }
 "$vibcon" report -q --dem demrun -o dem.html >/dev/null 2>&1 || fail "report with --dem"
 check_self_contained dem.html

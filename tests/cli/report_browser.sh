@@ -42,7 +42,7 @@ document.getElementById('page').addEventListener('load', () => {
 </script></body></html>
 EOF
 
-"$vibcon" dem --particles 300 --hopper-radius-mm 0.8 --threads 1 --duration-s 0.05 --vtk-interval-s 0.025 -q -o demrun \
+"$vibcon" dem --particles 120 --hopper-radius-mm 0.6 --threads 1 --duration-s 0.03 --vtk-interval-s 0.015 -q -o demrun \
   >dem.log 2>&1 || { cat dem.log; fail "the DEM run"; }
 "$vibcon" report -q --dem demrun -o page.html >report.log 2>&1 || { cat report.log; fail "report"; }
 expected=$(grep -c '<figure' page.html)
