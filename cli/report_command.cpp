@@ -82,7 +82,6 @@ void validate(const ReportOptionsCli& o) {
   if (o.threads < 0) throw InputError("--threads " + std::to_string(o.threads) + ": must be 0 (all cores) or more");
 }
 
-
 // The predictions the page shows: the design, the A x f map around it, a line through it per
 // design variable.
 struct Predictions {
@@ -90,6 +89,7 @@ struct Predictions {
   std::vector<SweepAxis> map_axes;
   std::vector<SweepPoint> map_points;
   std::vector<Prediction> map;
+  int map_left_out = 0;  // axis values the scenario refuses
   struct Line {
     SweepAxis axis;
     std::vector<SweepPoint> points;
@@ -106,9 +106,8 @@ Predictions predict_around(const ReportOptionsCli& o, const Scenario& s, const M
   const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   const auto t0 = std::chrono::steady_clock::now();
   r.design = model.predict(s, params, po);
-  int left_out = 0;
-  r.map_axes = {axis_through(s, "amplitude_mm", o.span, o.map_points, left_out),
-                axis_through(s, "frequency_hz", o.span, o.map_points, left_out)};
+  r.map_axes = {axis_through(s, "amplitude_mm", o.span, o.map_points, r.map_left_out),
+                axis_through(s, "frequency_hz", o.span, o.map_points, r.map_left_out)};
   r.map_points = expand_grid(s, r.map_axes);
   for (const std::string& var : design_variable_names()) {
     if (var == "gravity_m_s2") continue;  // the planet is a given, not a design choice
@@ -190,7 +189,8 @@ void maps_section(ReportPage& page, const ScratchFolder& scratch, const Predicti
   for (const PlannedPlot& p : plan_sweep_plots(in, why_none))
     page.figure(scratch.svg_of(render_plot(scratch.file("map" + p.suffix), p.script, p.width_px, p.height_px, false)),
                 "Flow state (left) and v_c (right) over amplitude and frequency around the design (the green cross), " +
-                    std::to_string(r.map_points.size()) + " points; the paper's experimental states where they fall in this plane.");
+                    std::to_string(r.map_points.size()) + " points; the paper's experimental states where they fall in this plane" +
+                    (r.map_left_out ? "; " + std::to_string(r.map_left_out) + " axis values beyond their valid range left out." : "."));
 }
 
 void lines_section(ReportPage& page, const ScratchFolder& scratch, const Predictions& r, const Scenario& s,

@@ -29,8 +29,10 @@ set_tests_properties(cli_campaign_shards_merge_to_the_one_process_dataset
   PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_test(NAME cli_dem_killed_and_resumed_is_bit_identical
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dem_kill_resume.sh $<TARGET_FILE:vibcon>)
+# Alone on the machine: its kills are timed against a reference run, which other tests
+# running beside it would slow down unevenly.
 set_tests_properties(cli_dem_killed_and_resumed_is_bit_identical
-  PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data" RUN_SERIAL TRUE)
 add_test(NAME cli_report_page_holds_the_prediction_and_refuses_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report.sh $<TARGET_FILE:vibcon>)
 # Needs chromium-headless-shell (scripts/test.sh installs it); skipped (exit 77) without it.

@@ -22,11 +22,19 @@ wall=$(echo "$(date +%s.%N) - $start" | bc)
 interrupted=0
 for fraction in 0.15 0.35 0.55 0.75 0.9; do
   out="killed-$fraction"
-  "$vibcon" "${base[@]}" "${common[@]}" "${fresh[@]}" -o "$out" >/dev/null 2>&1 &
-  pid=$!
-  sleep "$(echo "$wall * $fraction" | bc)"
-  kill -9 "$pid" 2>/dev/null
-  wait "$pid" 2>/dev/null
+  # The reference's wall time is only a guide (the machine may be busier then than now): a run
+  # that finished before its kill is run again, killed at half the delay, up to three times.
+  delay=$(echo "$wall * $fraction" | bc)
+  for attempt in 1 2 3; do
+    rm -rf "$out"
+    "$vibcon" "${base[@]}" "${common[@]}" "${fresh[@]}" -o "$out" >/dev/null 2>&1 &
+    pid=$!
+    sleep "$delay"
+    kill -9 "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    [ -f "$out/result.json" ] || break
+    delay=$(echo "$delay / 2" | bc -l)
+  done
   [ -f "$out/result.json" ] || interrupted=$((interrupted + 1))
   if [ -f "$out/checkpoint.bin" ]; then
     # Half of them are killed a second time, early in the resumed run.

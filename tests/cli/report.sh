@@ -46,6 +46,11 @@ cmp -s <(strip plain.html) <(strip again.html) || fail "the same input gave anot
 grep -q "No error band" params.html || fail "an error band claimed for parameters the record did not verify"
 grep -q "No parity plot" params.html || fail "a parity plot claimed for parameters the record did not verify"
 
+# Low fins: half their height gives a pitch under a grain, which the scenario refuses; the
+# line through the design leaves those values out and says so.
+"$vibcon" report -q --fin-height-mm 0.05 -o low-fins.html >/dev/null 2>&1 || fail "report of low fins"
+grep -q "values beyond the variable&#39;s valid range left out" low-fins.html || fail "values left out of a line without a word"
+
 # A DEM run of the design, with snapshots.
 dem=(dem --particles 120 --hopper-radius-mm 0.6 --threads 1 --duration-s 0.03 --vtk-interval-s 0.015 -q -o demrun)
 "$vibcon" "${dem[@]}" >dem.log 2>&1 || { cat dem.log; fail "the DEM run"; }
