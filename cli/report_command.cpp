@@ -111,7 +111,7 @@ Predictions predict_around(const ReportOptionsCli& o, const Scenario& s, const M
   r.map_points = expand_grid(s, r.map_axes);
   for (const std::string& var : design_variable_names()) {
     if (var == "gravity_m_s2") continue;  // the planet is a given, not a design choice
-    if (s.trough.fins.is_smooth() && (var == "tan_alpha" || var == "tan_beta" || var == "fin_height_mm")) continue;
+    if (s.trough.fins.is_smooth() && is_fin_variable(var)) continue;
     Predictions::Line line;
     line.axis = axis_through(s, var, o.span, o.line_points, line.left_out);
     line.points = expand_grid(s, {line.axis});
@@ -140,7 +140,7 @@ void design_section(ReportPage& page, const Scenario& s, const Prediction& p) {
   page.heading("The design");
   std::vector<std::vector<std::string>> rows = {{"quantity", "value"}};
   for (const std::string& var : design_variable_names()) {
-    if (s.trough.fins.is_smooth() && (var == "tan_alpha" || var == "tan_beta" || var == "fin_height_mm")) continue;
+    if (s.trough.fins.is_smooth() && is_fin_variable(var)) continue;
     rows.push_back({var, formatted("%.6g", get_design_variable(s, var))});
   }
   rows.push_back({"floor", s.trough.fins.is_smooth() ? "smooth" : "sawtooth fins, pitch " + formatted("%.4g", units::m_to_mm(s.trough.fins.pitch_m())) + " mm"});

@@ -48,8 +48,6 @@ std::string short_num(double v) {
   return b;
 }
 
-bool is_fin_variable(const std::string& var) { return var == "tan_alpha" || var == "tan_beta" || var == "fin_height_mm"; }
-
 bool same_value(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max({1.0, std::abs(a), std::abs(b)}); }
 
 // Half the smallest spacing of an axis: each grid cell is that wide on either side.

@@ -23,6 +23,10 @@ std::string design_variable_list() {
   return out;
 }
 
+bool is_fin_variable(const std::string& name) {
+  return name == "tan_alpha" || name == "tan_beta" || name == "fin_height_mm";
+}
+
 bool is_design_variable(const std::string& name) {
   const auto& n = design_variable_names();
   return std::find(n.begin(), n.end(), name) != n.end();

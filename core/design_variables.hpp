@@ -12,6 +12,8 @@ namespace vibcon {
 // "gravity_m_s2".
 const std::vector<std::string>& design_variable_names();
 bool is_design_variable(const std::string& name);
+// tan_alpha, tan_beta and fin_height_mm: the variables a smooth floor does not have.
+bool is_fin_variable(const std::string& name);
 // The names joined by ", ", for messages that list the valid ones.
 std::string design_variable_list();
 
