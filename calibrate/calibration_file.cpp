@@ -29,7 +29,9 @@ nlohmann::json states_json(const std::vector<FlowState>& s) {
 nlohmann::json calibrated_range_to_json(const CalibratedRange& r) {
   nlohmann::json q = nlohmann::json::object();
   for (const QuantityRange& x : r.ranges) q[x.name] = {{"lower", x.lower}, {"upper", x.upper}};
-  return {{"quantities", q}, {"smooth_floor", r.smooth_floor}, {"fins", r.fins}};
+  nlohmann::json j = {{"quantities", q}, {"smooth_floor", r.smooth_floor}, {"fins", r.fins}};
+  if (r.image_gravity_m_s2) j["similar_images_at_gravity_m_s2"] = *r.image_gravity_m_s2;
+  return j;
 }
 
 CalibratedRange calibrated_range_from_json(const nlohmann::json& j, const std::string& where) {
@@ -47,6 +49,13 @@ CalibratedRange calibrated_range_from_json(const nlohmann::json& j, const std::s
         !b["upper"].is_number() || b["lower"].get<double>() > b["upper"].get<double>())
       throw InputError(w + "." + name + ": needs numbers lower <= upper");
     r.ranges.push_back({name, b["lower"].get<double>(), b["upper"].get<double>()});
+  }
+  if (j.contains("similar_images_at_gravity_m_s2")) {
+    const auto& g = j.at("similar_images_at_gravity_m_s2");
+    const QuantityRange* span = find_range(r, "gravity_m_s2");
+    if (!g.is_number() || !(g.get<double>() > 0.0) || !span || !in_range(*span, g.get<double>()))
+      throw InputError(w + ".similar_images_at_gravity_m_s2: must be a gravity (m/s2) within quantities.gravity_m_s2");
+    r.image_gravity_m_s2 = g.get<double>();
   }
   return r;
 }

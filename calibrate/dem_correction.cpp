@@ -141,7 +141,6 @@ DemCorrection train_dem_correction(const std::string& model, const std::string& 
   if (points.size() < static_cast<size_t>(minimum_training_points))
     throw InputError("DEM correction: " + std::to_string(points.size()) + " DEM points with a v_c; at least " +
                      std::to_string(minimum_training_points) + " are needed");
-  std::vector<CorrectionPoint> training;
   std::vector<Scenario> scenarios;
   std::set<std::pair<std::string, std::string>> ids;  // (dataset, id): ids repeat across datasets
   for (size_t i = 0; i < points.size(); ++i) {
@@ -152,14 +151,21 @@ DemCorrection train_dem_correction(const std::string& model, const std::string& 
       throw InputError("DEM correction: point " + p.id + " has a smooth floor; the correction is for finned troughs");
     if (!ids.insert({datasets[i], p.id}).second)
       throw InputError("DEM correction: point " + p.id + " appears twice in dataset " + datasets[i]);
-    CorrectionPoint c{p.id, datasets[i], {}, vibration_strength(p.scenario), model_m_s[i], *p.velocity_m_s,
-                      mean_sigma(p.velocity_spread_m_s, p.periods)};
-    for (const auto& name : correction_quantities()) c.quantities.push_back(calibrated_quantity(p.scenario, name));
-    training.push_back(std::move(c));
     scenarios.push_back(p.scenario);
   }
-  return trained_on(model, model_calibration, model_parameters, std::move(training), calibrated_range_of(scenarios),
-                    settings);
+  const CalibratedRange range = calibrated_range_of(scenarios);
+  std::vector<CorrectionPoint> training;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const DataPoint& p = points[i];
+    const auto image = similar_image_for_range(range, p.scenario);
+    const Scenario& counted = image ? image->scenario : p.scenario;
+    const double k = image ? image->velocity_factor : 1.0;
+    CorrectionPoint c{p.id, datasets[i], {}, vibration_strength(counted), model_m_s[i] * k, *p.velocity_m_s * k,
+                      mean_sigma(p.velocity_spread_m_s, p.periods) * k, p.scenario.gravity()};
+    for (const auto& name : correction_quantities()) c.quantities.push_back(calibrated_quantity(counted, name));
+    training.push_back(std::move(c));
+  }
+  return trained_on(model, model_calibration, model_parameters, std::move(training), range, settings);
 }
 
 std::vector<CrossValidationRow> cross_validate(const DemCorrection& c, const GpFitSettings& settings) {
@@ -199,7 +205,8 @@ nlohmann::json dem_correction_to_json(const DemCorrection& c) {
     for (size_t k = 0; k < names.size(); ++k) q[names[k]] = p.quantities[k];
     training.push_back({{"id", p.id}, {"dataset", p.dataset}, {"quantities", q}, {"gamma", p.gamma},
                         {"model_v_c_mm_s", units::m_to_mm(p.model_m_s)}, {"dem_v_c_mm_s", units::m_to_mm(p.dem_m_s)},
-                        {"dem_standard_error_mm_s", units::m_to_mm(p.dem_standard_error_m_s)}});
+                        {"dem_standard_error_mm_s", units::m_to_mm(p.dem_standard_error_m_s)},
+                        {"gravity_m_s2", p.gravity_m_s2}});
   }
   return {{"format", format_name},
           {"version", dem_correction_format_version},
@@ -257,6 +264,10 @@ DemCorrection read_dem_correction(const std::string& path, const Model& model) {
                       units::mm_to_m(need_number(t, "model_v_c_mm_s", where)), units::mm_to_m(need_number(t, "dem_v_c_mm_s", where)),
                       units::mm_to_m(need_number(t, "dem_standard_error_mm_s", where))};
     if (p.dem_standard_error_m_s < 0.0) throw InputError(where + " " + p.id + ": dem_standard_error_mm_s must be >= 0");
+    // Written since the correction learnt from several gravities; before, every point was the range's one.
+    const QuantityRange* g = find_range(range, "gravity_m_s2");
+    p.gravity_m_s2 = t.contains("gravity_m_s2") ? need_number(t, "gravity_m_s2", where + " " + p.id) : g ? g->lower : 9.8;
+    if (!(p.gravity_m_s2 > 0.0)) throw InputError(where + " " + p.id + ": gravity_m_s2 must be > 0");
     const nlohmann::json& q = need(t, "quantities", where + " " + p.id);
     for (const auto& name : names) p.quantities.push_back(need_number(q, name, where + " " + p.id + " quantities"));
     training.push_back(std::move(p));

@@ -28,9 +28,13 @@ const std::vector<std::string>& correction_quantities();
 struct CorrectionPoint {
   std::string id;
   std::string dataset;             // name of the dataset it came from (the cross-validation's fold)
+  // Trained at several gravities, a point counts as its similar image at the range's
+  // image_gravity_m_s2: its quantities and velocities are the image's (velocities times
+  // sqrt(g_image / g)), and gravity_m_s2 records the point's own.
   std::vector<double> quantities;  // in correction_quantities() order, edge units
   double gamma;                    // vibration strength, for the reports
   double model_m_s, dem_m_s, dem_standard_error_m_s;
+  double gravity_m_s2 = 9.8;       // the DEM run's own
 };
 
 struct DemCorrection {

@@ -7,6 +7,7 @@
 #include "core/design_variables.hpp"
 #include "core/input_error.hpp"
 #include "core/metrics.hpp"
+#include "core/similarity.hpp"
 #include "core/units.hpp"
 
 namespace vibcon {
@@ -39,14 +40,43 @@ const QuantityRange* find_range(const CalibratedRange& r, const std::string& nam
   return nullptr;
 }
 
+namespace {
+
+// The scenarios as the box counts them: themselves at one gravity, else each one's similar
+// image at the highest gravity among them.
+std::vector<Scenario> at_one_gravity(const std::vector<Scenario>& scenarios, std::optional<double>& image_gravity) {
+  double g_low = INFINITY, g_high = -INFINITY;
+  for (const Scenario& s : scenarios) {
+    g_low = std::min(g_low, s.gravity());
+    g_high = std::max(g_high, s.gravity());
+  }
+  if (g_low == g_high) return scenarios;
+  image_gravity = g_high;
+  std::vector<Scenario> images;
+  for (const Scenario& s : scenarios) {
+    auto image = similar_scenario_at_gravity(s, g_high);
+    if (!image)
+      throw InputError("calibrated range: the data have gravities from " + format_number(g_low) + " to " +
+                       format_number(g_high) + " m/s2, and a point with a trough mode has no similar image "
+                       "at another gravity (the mode is the hardware's); calibrate such points at one gravity");
+    images.push_back(std::move(*image));
+  }
+  return images;
+}
+
+}  // namespace
+
 CalibratedRange calibrated_range_of(const std::vector<Scenario>& scenarios) {
   if (scenarios.empty()) throw InputError("calibrated range: no data points");
   CalibratedRange r;
+  const std::vector<Scenario> counted = at_one_gravity(scenarios, r.image_gravity_m_s2);
   for (const Scenario& s : scenarios) (s.trough.fins.is_smooth() ? r.smooth_floor : r.fins) = true;
   for (const std::string& name : calibrated_quantity_names()) {
     if (is_fin_quantity(name) && !r.fins) continue;
+    // Gravity spans the points' own; every other quantity their images'.
+    const std::vector<Scenario>& from = name == "gravity_m_s2" ? scenarios : counted;
     QuantityRange q{name, INFINITY, -INFINITY};
-    for (const Scenario& s : scenarios) {
+    for (const Scenario& s : from) {
       if (is_fin_quantity(name) && s.trough.fins.is_smooth()) continue;
       const double v = calibrated_quantity(s, name);
       q.lower = std::min(q.lower, v);

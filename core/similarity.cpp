@@ -19,19 +19,39 @@ std::optional<Scenario> similar_scenario_at_gravity(const Scenario& s, double gr
 
 double similar_velocity_factor(const Scenario& s, double gravity_m_s2) { return std::sqrt(gravity_m_s2 / s.gravity()); }
 
-std::optional<SimilarImage> similar_image_for_range(const CalibratedRange& range, const Scenario& s) {
+namespace {
+
+// The gravity the range's bounds are given at: the one its data had, or their images'.
+std::optional<double> bounds_gravity(const CalibratedRange& range) {
+  if (range.image_gravity_m_s2) return range.image_gravity_m_s2;
   const QuantityRange* g = find_range(range, "gravity_m_s2");
-  if (!g || g->lower != g->upper || in_range(*g, s.gravity())) return std::nullopt;
-  auto image = similar_scenario_at_gravity(s, g->lower);
+  if (!g || g->lower != g->upper) return std::nullopt;
+  return g->lower;
+}
+
+}  // namespace
+
+std::optional<SimilarImage> similar_image_for_range(const CalibratedRange& range, const Scenario& s) {
+  const auto g = bounds_gravity(range);
+  if (!g || in_range(QuantityRange{"gravity_m_s2", *g, *g}, s.gravity())) return std::nullopt;
+  auto image = similar_scenario_at_gravity(s, *g);
   if (!image) return std::nullopt;
   const std::string note = "at gravity_m_s2 = " + format_number(s.gravity()) + " judged as its similar scenario at " +
-                           format_number(g->lower) + ", frequency_hz = " + format_number(image->drive.frequency_hz(), 6);
-  return SimilarImage{std::move(*image), similar_velocity_factor(s, g->lower), note};
+                           format_number(*g) + ", frequency_hz = " + format_number(image->drive.frequency_hz(), 6);
+  return SimilarImage{std::move(*image), similar_velocity_factor(s, *g), note};
 }
 
 std::vector<std::string> outside_range_by_similarity(const CalibratedRange& range, const Scenario& s) {
   const auto image = similar_image_for_range(range, s);
-  if (!image) return outside_calibrated_range(range, s);
+  if (!image) {
+    std::vector<std::string> outside = outside_calibrated_range(range, s);
+    const auto g = range.image_gravity_m_s2;
+    if (g && !in_range(QuantityRange{"gravity_m_s2", *g, *g}, s.gravity()))
+      outside.push_back("a trough mode at gravity_m_s2 = " + format_number(s.gravity(), 4) +
+                        " (the calibrated bounds are at " + format_number(*g, 4) +
+                        ", and a mode has no similar image)");
+    return outside;
+  }
   // A scaled frequency is given to a few significant digits (28.4603 Hz for 70 Hz on the Moon),
   // so its image misses a bound by that rounding: judged with a relative slack of 1e-5.
   CalibratedRange slack = range;
@@ -48,6 +68,15 @@ std::vector<std::string> outside_range_by_similarity(const CalibratedRange& rang
     const bool real = std::any_of(beyond_slack.begin(), beyond_slack.end(),
                                   [&](const std::string& b) { return b.substr(0, b.find(' ')) == name; });
     if (real) outside.push_back(line + " (" + image->note + ")");
+  }
+  // A range measured at several gravities holds only between them; one measured at a single
+  // gravity lends its images to any (the cohesionless DEM obeys the law within its noise).
+  if (range.image_gravity_m_s2) {
+    const QuantityRange* g = find_range(range, "gravity_m_s2");
+    if (g && !in_range(*g, s.gravity()))
+      outside.push_back("gravity_m_s2 = " + format_number(s.gravity(), 4) + " is " +
+                        (s.gravity() < g->lower ? "below" : "above") + " the calibrated " +
+                        format_number(g->lower, 4) + ".." + format_number(g->upper, 4));
   }
   return outside;
 }

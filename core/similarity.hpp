@@ -21,16 +21,18 @@ std::optional<Scenario> similar_scenario_at_gravity(const Scenario& s, double gr
 // What a velocity of s becomes in its similar scenario at gravity_m_s2: sqrt(g / g_s).
 double similar_velocity_factor(const Scenario& s, double gravity_m_s2);
 
-// A range measured at one gravity (every calibration and correction shipped today) judges a
-// scenario at another by its similar image at that gravity.
+// A range judges a scenario at another gravity than its bounds' by its similar image there: a
+// range measured at one gravity at any other, one measured at several (its bounds those of the
+// data's images at the highest) only between them.
 struct SimilarImage {
   Scenario scenario;
   double velocity_factor;  // a velocity of s times this is the image's
   std::string note;        // "at gravity_m_s2 = 1.62 judged as its similar scenario at 9.8, frequency_hz = ..."
 };
-// The image, when the range has a single gravity, s is at another, and s has an image.
+// The image, when s is at another gravity than the range's bounds and has an image.
 std::optional<SimilarImage> similar_image_for_range(const CalibratedRange& range, const Scenario& s);
-// outside_calibrated_range, judged on that image where there is one (each line then says so).
+// outside_calibrated_range, judged on that image where there is one (each line then says so);
+// for a range of several gravities also s's own gravity against theirs.
 std::vector<std::string> outside_range_by_similarity(const CalibratedRange& range, const Scenario& s);
 
 }  // namespace vibcon

@@ -224,11 +224,36 @@ std::vector<std::pair<std::string, double>> design_constraint_values(
   return out;
 }
 
+namespace {
+
+// A range measured at several gravities bounds its data's similar images at one of them; a
+// frequency there is f sqrt(g / g_image) at g, so the bound every gravity the design is valued
+// at keeps inside is the narrowest of those. Every other bound reads the same at any gravity.
+QuantityRange at_design_gravities(const QuantityRange& q, const CalibratedRange& range, const DesignProblem& p,
+                                  const std::string& option) {
+  if (!range.image_gravity_m_s2 || q.name != "frequency_hz") return q;
+  double g_low = p.base.environment.gravity_m_s2, g_high = g_low;
+  for (double g : p.robust_gravities_m_s2) {
+    g_low = std::min(g_low, g);
+    g_high = std::max(g_high, g);
+  }
+  const double g_image = *range.image_gravity_m_s2;
+  QuantityRange scaled{q.name, q.lower * std::sqrt(g_high / g_image), q.upper * std::sqrt(g_low / g_image)};
+  if (scaled.lower > scaled.upper)
+    throw InputError(option + ": no frequency_hz keeps the design inside the calibrated range at every gravity from " +
+                     number(g_low) + " to " + number(g_high) + " m/s2 (the range's " + number(q.lower) + ".." +
+                     number(q.upper) + " Hz at " + number(g_image) + " m/s2 scales by sqrt(g / " + number(g_image) + "))");
+  return scaled;
+}
+
+}  // namespace
+
 void keep_within_calibrated_range(DesignProblem& p, const CalibratedRange& range, const std::string& option) {
   auto where = [](const QuantityRange& q) {
     return "the calibrated range " + number(q.lower) + ".." + number(q.upper);
   };
-  for (const QuantityRange& q : range.ranges) {
+  for (const QuantityRange& bound : range.ranges) {
+    const QuantityRange q = at_design_gravities(bound, range, p, option);
     if (q.name == "vibration_strength") continue;
     if (q.name == "bed_depth_mm" || q.name == "gravity_m_s2") {
       std::vector<double> values{calibrated_quantity(p.base, q.name)};

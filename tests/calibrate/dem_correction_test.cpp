@@ -142,6 +142,63 @@ TEST_CASE("dem correction: under another gravity it answers the similar scenario
   }
 }
 
+TEST_CASE("dem correction: trained at several gravities it learns each point as its similar image",
+          "[calibrate][correction]") {
+  // Earth points and lunar ones whose "DEM" and model obey the similarity law: each lunar run is
+  // the image of an Earth scenario, with velocities sqrt(1.62 / 9.8) times the image's.
+  const double k = std::sqrt(1.62 / 9.8);
+  auto points = scatter("e", 20, 31);
+  std::vector<std::string> datasets = all_in("earth", points.size());
+  std::vector<double> model;
+  for (const auto& p : points) model.push_back(fake_model_m_s(p.scenario));
+  for (const DataPoint& image : scatter("m", 20, 37)) {
+    DataPoint p = image;
+    p.scenario.environment = environment_for_planet("moon");
+    p.scenario.drive = drive_at(p.scenario, image.scenario.drive.amplitude_m(), image.scenario.drive.frequency_hz() * k);
+    p.velocity_m_s = k * *image.velocity_m_s;
+    p.velocity_spread_m_s = k * image.velocity_spread_m_s;
+    points.push_back(p);
+    datasets.push_back("moon");
+    model.push_back(k * fake_model_m_s(image.scenario));
+  }
+  const Model& m = find_model("layered");
+  const DemCorrection c = train_dem_correction(m.name(), "test", resolve_parameters(m, {}), points, datasets, model, GpFitSettings{});
+  REQUIRE(c.range.image_gravity_m_s2);
+  CHECK(*c.range.image_gravity_m_s2 == 9.8);
+  // Each lunar point is stored as its image: the Earth frequency, velocities over k.
+  const CorrectionPoint& lunar = c.training.back();
+  CHECK(lunar.gravity_m_s2 == 1.62);
+  CHECK(lunar.quantities[1] == Approx(points.back().overrides.at("frequency_hz").get<double>()).epsilon(1e-12));
+  CHECK(lunar.dem_m_s == Approx(*points.back().velocity_m_s / k).epsilon(1e-12));
+  CHECK(lunar.model_m_s == Approx(model.back() / k).epsilon(1e-12));
+  // On Mars, inside the gravities measured, it answers k' times the Earth image's truth.
+  const double k_mars = std::sqrt(3.71 / 9.8);
+  for (const auto& [a, f, th] : {std::tuple{0.3, 45.0, 4.0}, std::tuple{0.45, 55.0, 6.0}}) {
+    const DataPoint q = point("q", a, f, th);
+    Scenario s = q.scenario;
+    s.environment = environment_for_planet("mars");
+    s.drive = drive_at(s, s.drive.amplitude_m(), f * k_mars);
+    const CorrectedVelocity v = corrected_velocity(c, s, k_mars * fake_model_m_s(q.scenario));
+    INFO("A " << a << " f " << f);
+    CHECK(std::abs(v.v_c_m_s - k_mars * fake_dem_m_s(q.scenario)) < k_mars * 0.3e-3);
+  }
+  // Below the gravities it learnt from: refused, by name.
+  Scenario low = points.front().scenario;
+  low.environment.planet = "custom";
+  low.environment.gravity_m_s2 = 1.0;
+  low.drive = drive_at(low, low.drive.amplitude_m(), low.drive.frequency_hz() * std::sqrt(1.0 / 9.8));
+  CHECK_THROWS_WITH(corrected_velocity(c, low, 0.0), Catch::Contains("gravity_m_s2 = 1 is below"));
+  // Its file keeps the image gravity and each point's own.
+  const auto path = std::filesystem::temp_directory_path() / "vibcon-dem-correction-gravities-test.json";
+  std::ofstream(path) << dem_correction_to_json(c).dump(2);
+  const DemCorrection back = read_dem_correction(path.string(), m);
+  std::filesystem::remove(path);
+  REQUIRE(back.range.image_gravity_m_s2);
+  CHECK(*back.range.image_gravity_m_s2 == 9.8);
+  CHECK(back.training.back().gravity_m_s2 == 1.62);
+  CHECK(back.training.front().gravity_m_s2 == 9.8);
+}
+
 TEST_CASE("dem correction: read back from its file it gives the same answers", "[calibrate][correction]") {
   const auto points = scatter("p", 15, 9);
   const DemCorrection c = train(points, all_in("a", points.size()));

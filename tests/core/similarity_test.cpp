@@ -44,3 +44,52 @@ TEST_CASE("a range measured on Earth judges a lunar scenario by its similar imag
   CHECK_THAT(outside.front(), Catch::Contains("frequency_hz") && Catch::Contains("similar scenario at 9.8"));
   CHECK_FALSE(similar_image_for_range(range, earth));  // at the range's own gravity: itself
 }
+
+TEST_CASE("data at several gravities span one box, of their similar images at the highest") {
+  Scenario earth = paper_scenario();
+  earth.drive = drive_at(earth, 0.2e-3, 30.0);
+  Scenario moon = paper_scenario();
+  moon.environment = environment_for_planet("moon");
+  const double k = std::sqrt(1.62 / 9.8);
+  moon.drive = drive_at(moon, 0.6e-3, 70.0 * k);  // the image of 0.6 mm, 70 Hz
+  const CalibratedRange range = calibrated_range_of({earth, moon});
+  REQUIRE(range.image_gravity_m_s2);
+  CHECK(*range.image_gravity_m_s2 == 9.8);
+  const QuantityRange* f = find_range(range, "frequency_hz");
+  const QuantityRange* g = find_range(range, "gravity_m_s2");
+  REQUIRE(f);
+  REQUIRE(g);
+  CHECK_THAT(f->lower, WithinRel(30.0, 1e-12));
+  CHECK_THAT(f->upper, WithinRel(70.0, 1e-12));  // the image's, not the Moon run's 28.5 Hz
+  CHECK(g->lower == 1.62);
+  CHECK(g->upper == 9.8);
+  // Mars between them, its image inside: inside, judged by the image.
+  Scenario mars = paper_scenario();
+  mars.environment = environment_for_planet("mars");
+  mars.drive = drive_at(mars, 0.4e-3, 50.0 * std::sqrt(3.71 / 9.8));
+  CHECK(outside_range_by_similarity(range, mars).empty());
+  REQUIRE(similar_image_for_range(range, mars));
+  CHECK_THAT(similar_image_for_range(range, mars)->scenario.drive.frequency_hz(), WithinRel(50.0, 1e-9));
+  // The Moon at an Earth frequency: its image runs at 98 Hz.
+  Scenario moon_fast = moon;
+  moon_fast.drive = drive_at(moon_fast, 0.4e-3, 40.0);
+  CHECK_THAT(outside_range_by_similarity(range, moon_fast).front(), Catch::Contains("frequency_hz"));
+  // Below the lowest gravity measured: outside by gravity, though its image is inside.
+  Scenario low_g = mars;
+  low_g.environment.planet = "custom";
+  low_g.environment.gravity_m_s2 = 1.0;
+  low_g.drive = drive_at(low_g, 0.4e-3, 50.0 * std::sqrt(1.0 / 9.8));
+  const auto outside = outside_range_by_similarity(range, low_g);
+  REQUIRE(outside.size() == 1);
+  CHECK_THAT(outside.front(), Catch::StartsWith("gravity_m_s2 = 1 is below the calibrated 1.62..9.8"));
+  // A trough mode off the bounds' gravity has no image: outside.
+  Scenario moded = mars;
+  moded.trough_modes = TroughModes{};
+  CHECK_THAT(outside_range_by_similarity(range, moded).back(), Catch::Contains("a trough mode"));
+  // A mode among data of several gravities: no box.
+  Scenario moded_moon = moon;
+  moded_moon.trough_modes = TroughModes{};
+  CHECK_THROWS_WITH(calibrated_range_of({earth, moded_moon}), Catch::Contains("trough mode"));
+  // One gravity: no image gravity, as before.
+  CHECK_FALSE(calibrated_range_of({earth}).image_gravity_m_s2);
+}

@@ -172,3 +172,31 @@ TEST_CASE("within the calibrated range: what the optimiser cannot move must alre
   p.variables[1] = {"frequency_hz", 65.0, 80.0, {}};
   CHECK_THROWS_WITH(keep_within_calibrated_range(p, range), Catch::Matchers::Contains("miss the calibrated range"));
 }
+
+TEST_CASE("within a range of several gravities: the frequency bounds scale to every gravity the design is valued at") {
+  // The small range's data with its high point moved to the Moon as its similar image: the
+  // range still bounds the images at 9.8 (frequency 40..60 Hz) and spans gravity 1.62..9.8.
+  CalibratedRange range = small_range();
+  range.image_gravity_m_s2 = 9.8;
+  for (QuantityRange& q : range.ranges)
+    if (q.name == "gravity_m_s2") q.lower = 1.62;
+  const double k = std::sqrt(1.62 / 9.8);
+  DesignProblem p = small_problem();
+  p.base.environment = environment_for_planet("moon");
+  p.variables[1] = {"frequency_hz", 10.0, 40.0, {}};
+  keep_within_calibrated_range(p, range);
+  CHECK(p.variables[1].lower == Approx(40.0 * k));  // 16.3 Hz on the Moon is 40 Hz on Earth
+  CHECK(p.variables[1].upper == Approx(60.0 * k));
+  // Valued on the Moon and on Earth at once: the frequency must be inside at both.
+  p = small_problem();
+  p.base.environment = environment_for_planet("moon");
+  p.robust_gravities_m_s2 = {9.8};
+  p.variables[1] = {"frequency_hz", 10.0, 80.0, {}};
+  CHECK_THROWS_WITH(keep_within_calibrated_range(p, range), Catch::Matchers::Contains("no frequency_hz keeps the design inside"));
+  // Mars alone: between the gravities, its own scaling.
+  p = small_problem();
+  p.base.environment = environment_for_planet("mars");
+  p.variables[1] = {"frequency_hz", 10.0, 80.0, {}};
+  keep_within_calibrated_range(p, range);
+  CHECK(p.variables[1].lower == Approx(40.0 * std::sqrt(3.71 / 9.8)));
+}
