@@ -6,7 +6,7 @@
 # uses it.
 # With --campaigns it first remakes every dataset and its run manifest from the DEM, through
 # the run cache (`vibcon cache path`): finished runs are read back, a run in progress resumes,
-# and an empty cache reruns every campaign (320 runs, 4.8 h of DEM on 2 cores; `vibcon cache check
+# and an empty cache reruns every campaign (360 runs, 5.3 h of DEM on 2 cores; `vibcon cache check
 # data/manifests/*.json` says how much of it is there).
 # Stage 1 fits the chains, the floor and the film to the 26 runs of data/campaigns/reference.toml
 # (Gamma tan(beta) below 2.5, where the DEM hardly shows the gentle faces' throw, but at three
@@ -14,31 +14,42 @@
 # grip to all 46 reference runs (with data/campaigns/reference-fins.toml): one search over all
 # the parameters at once ends at a higher cost, even with three times the effort (docs/calibration-and-verification.md,
 # Calibration and verification).
+# Stage 2 and the correction also learn from the twelve reference points repeated under lunar and
+# Martian gravity (data/campaigns/similarity-moon.toml, -mars.toml), so both cover g from 1.62
+# to 9.8 m/s2; verification-blind5-moon and -mars, eight of the held-out Earth points under
+# those gravities, judge them there.
 # The DEM replicates (data/campaigns/replicates.toml) are not part of it: bench/dem/replicates.sh.
-# Usage: scripts/calibrate.sh [build-dir] [--campaigns]
+# With --keep-chains it skips stage 1 and holds the committed data/calibrations/layered-chains.json,
+# which is how the shipped files were made since the floor drag became a rate in the bed's own
+# time scale: those chains were fitted as floor_drag_hz and converted, and a stage 1 refit in the
+# new form ends at a higher cost (907 against 876, docs/calibration-and-verification.md).
+# Usage: scripts/calibrate.sh [build-dir] [--campaigns] [--keep-chains]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=build campaigns=0
+build=build campaigns=0 keep_chains=0
 for a in "$@"; do
   case $a in
     --campaigns) campaigns=1 ;;
+    --keep-chains) keep_chains=1 ;;
     *) build=$a ;;
   esac
 done
 vibcon=$build/cli/vibcon
 if [ "$campaigns" = 1 ]; then
   for c in reference reference-fins verification verification-late verification-blind verification-blind2 \
-    verification-blind3 verification-blind4 correction-train-a correction-train-b verification-blind5 optimum-check; do
+    verification-blind3 verification-blind4 correction-train-a correction-train-b verification-blind5 optimum-check \
+    similarity-moon similarity-mars verification-blind5-moon verification-blind5-mars; do
     "$vibcon" campaign data/campaigns/$c.toml -o data/datasets/$c-dem.json --manifest data/manifests/$c.json -q
   done
 fi
 mkdir -p data/calibrations
-"$vibcon" calibrate -m layered -d data/datasets/reference-dem.json \
+[ "$keep_chains" = 1 ] || "$vibcon" calibrate -m layered -d data/datasets/reference-dem.json \
   --free tip_shear_friction,wall_friction_factor,bulk_friction,floor_drag,film_fluidity,film_onset_lift,film_span_lift \
   --bounds tip_shear_friction=0.5:10 --bounds floor_drag=0:10 --bounds film_fluidity=0:20 \
   --bounds film_onset_lift=0:4 --bounds film_span_lift=0.1:5 \
   --starts 6 --global-evaluations 1000 --max-periods 100 -o data/calibrations/layered-chains.json
 "$vibcon" calibrate -m layered -d data/datasets/reference-dem.json -d data/datasets/reference-fins-dem.json \
+  -d data/datasets/similarity-moon-dem.json -d data/datasets/similarity-mars-dem.json \
   --free film_fluidity,film_onset_lift,film_span_lift,throw_onset_lift,throw_span_lift,throw_drift,fin_grip_exponent \
   --fix-from data/calibrations/layered-chains.json --fix gentle_throw=1 \
   --bounds film_fluidity=0:20 --bounds film_onset_lift=0:4 --bounds film_span_lift=0.1:5 \
@@ -50,9 +61,11 @@ mkdir -p data/calibrations
   -d data/datasets/verification-blind-dem.json -d data/datasets/verification-blind2-dem.json \
   -d data/datasets/verification-blind3-dem.json -d data/datasets/verification-blind4-dem.json \
   -d data/datasets/correction-train-a-dem.json -d data/datasets/correction-train-b-dem.json \
+  -d data/datasets/similarity-moon-dem.json -d data/datasets/similarity-mars-dem.json \
   -o data/calibrations/layered-dem-correction.json | tee data/calibrations/layered-dem-correction.txt
 "$vibcon" verify -d data/datasets/verification-dem.json -d data/datasets/verification-late-dem.json \
   -d data/datasets/verification-blind-dem.json -d data/datasets/verification-blind2-dem.json \
   -d data/datasets/verification-blind3-dem.json -d data/datasets/verification-blind4-dem.json \
-  -d data/datasets/verification-blind5-dem.json --gamma-bands 4 --plot data/calibrations/verify-parity \
+  -d data/datasets/verification-blind5-dem.json -d data/datasets/verification-blind5-moon-dem.json \
+  -d data/datasets/verification-blind5-mars-dem.json --gamma-bands 4 --plot data/calibrations/verify-parity \
   --json data/calibrations/verify.json | tee data/calibrations/verify.txt

@@ -44,9 +44,9 @@ TEST_CASE("a record without a usable model is refused with its name", "[calibrat
 }
 
 TEST_CASE("the shipped record makes the layered model the default", "[calibrate][default-predictor]") {
-  // data/calibrations/verify.json: layered 1.45 mm/s, single body 3.34, oblique 3.85 (README).
+  // data/calibrations/verify.json: layered 1.39 mm/s, single body 3.14, oblique 3.78 (README).
   const VerifiedPredictor d = default_predictor();
   CHECK(d.model == "layered");
-  CHECK(d.points == 142);
-  CHECK(d.median_miss_mm_s == Approx(1.45).margin(0.01));
+  CHECK(d.points == 158);
+  CHECK(d.median_miss_mm_s == Approx(1.39).margin(0.01));
 }

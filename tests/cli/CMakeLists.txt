@@ -48,3 +48,7 @@ add_test(NAME cli_optimize_dem_check_splits_the_gain
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_dem_check.sh $<TARGET_FILE:vibcon>)
 set_tests_properties(cli_optimize_dem_check_splits_the_gain
   PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+add_test(NAME cli_optimize_on_the_moon_gives_the_earth_optimums_similar_image
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_gravity_similarity.sh $<TARGET_FILE:vibcon>)
+set_tests_properties(cli_optimize_on_the_moon_gives_the_earth_optimums_similar_image
+  PROPERTIES ENVIRONMENT "VIBCON_DATA_DIR=${PROJECT_SOURCE_DIR}/data")

@@ -152,8 +152,8 @@ expect_optimize_rejected "DEM check scene that refuses the scenario" "drive_ramp
   -s "$VIBCON_DATA_DIR/scenarios/paper-with-modes-reversed.toml"
 expect_optimize_rejected "within a calibration that is not there" "records no calibrated range" \
   -m layered --calibration none --within-calibration
-expect_optimize_rejected "within the calibration on the Moon" "gravity_m_s2 = 1.62" \
-  -m layered --within-calibration --planet moon
+expect_optimize_rejected "within the calibration below its lowest gravity" "gravity_m_s2 = 1 is outside the calibrated range 1.62..9.8" \
+  -m layered --within-calibration --gravity-m-s2 1
 expect_optimize_rejected "within the calibration, band outside it" "frequency_hz's bounds" \
   -m layered --within-calibration --free frequency_hz=75:80
 

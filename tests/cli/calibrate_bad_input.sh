@@ -81,8 +81,8 @@ expect_refused "a DEM correction outside its box" "answers only inside the box o
   predict -m layered --dem-correction shipped --amplitude-mm 1.5 --trajectory "$work/out/t.csv"
 expect_refused "a DEM correction on the Moon" "gravity_m_s2 = 1.62" \
   predict -m layered --dem-correction shipped --planet moon --json
-expect_refused "an optimum by a DEM correction on the Moon" "--dem-correction: gravity_m_s2 = 1.62 is outside" \
-  optimize -m layered --dem-correction shipped --planet moon --history "$work/out/h.csv" --no-plot
+expect_refused "an optimum by a DEM correction below its lowest gravity" "--dem-correction: gravity_m_s2 = 1 is outside" \
+  optimize -m layered --dem-correction shipped --gravity-m-s2 1 --history "$work/out/h.csv" --no-plot
 expect_refused "an optimum by a DEM correction with other parameters" "leave out --param and --calibration" \
   optimize -m layered --dem-correction shipped --calibration none --history "$work/out/h.csv" --no-plot
 
