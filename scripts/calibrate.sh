@@ -6,7 +6,7 @@
 # uses it.
 # With --campaigns it first remakes every dataset and its run manifest from the DEM, through
 # the run cache (`vibcon cache path`): finished runs are read back, a run in progress resumes,
-# and an empty cache reruns every campaign (360 runs, 5.3 h of DEM on 2 cores; `vibcon cache check
+# and an empty cache reruns every campaign (360 runs, 5.4 h of DEM on 2 cores; `vibcon cache check
 # data/manifests/*.json` says how much of it is there).
 # Stage 1 fits the chains, the floor and the film to the 26 runs of data/campaigns/reference.toml
 # (Gamma tan(beta) below 2.5, where the DEM hardly shows the gentle faces' throw, but at three
