@@ -79,7 +79,7 @@ expect_refused "a DEM correction with other parameters" "--dem-correction: runs 
   predict -m layered --dem-correction shipped --param bulk_friction=1 --json
 expect_refused "a DEM correction outside its box" "answers only inside the box of its training points: amplitude_mm = 1.5" \
   predict -m layered --dem-correction shipped --amplitude-mm 1.5 --trajectory "$work/out/t.csv"
-expect_refused "a DEM correction on the Moon" "gravity_m_s2 = 1.62" \
+expect_refused "a DEM correction on the Moon at an Earth drive (its image at 98 Hz)" "frequency_hz = 98.38 is above the calibrated 30..70 (at gravity_m_s2 = 1.62" \
   predict -m layered --dem-correction shipped --planet moon --json
 expect_refused "an optimum by a DEM correction below its lowest gravity" "--dem-correction: gravity_m_s2 = 1 is outside" \
   optimize -m layered --dem-correction shipped --gravity-m-s2 1 --history "$work/out/h.csv" --no-plot
