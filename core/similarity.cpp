@@ -72,11 +72,10 @@ std::vector<std::string> outside_range_by_similarity(const CalibratedRange& rang
   // A range measured at several gravities holds only between them; one measured at a single
   // gravity lends its images to any (the cohesionless DEM obeys the law within its noise).
   if (range.image_gravity_m_s2) {
-    const QuantityRange* g = find_range(range, "gravity_m_s2");
-    if (g && !in_range(*g, s.gravity()))
-      outside.push_back("gravity_m_s2 = " + format_number(s.gravity(), 4) + " is " +
-                        (s.gravity() < g->lower ? "below" : "above") + " the calibrated " +
-                        format_number(g->lower, 4) + ".." + format_number(g->upper, 4));
+    if (const QuantityRange* g = find_range(range, "gravity_m_s2")) {
+      const CalibratedRange gravity_only{{*g}, true, true, std::nullopt};  // both floor kinds: no floor line
+      for (std::string& line : outside_calibrated_range(gravity_only, s)) outside.push_back(std::move(line));
+    }
   }
   return outside;
 }
