@@ -7,6 +7,7 @@ add_library(vibcon_models
   fin_body.cpp
   fin_grip.cpp
   gentle_throw.cpp
+  inelastic_flight.cpp
   layered.cpp
   oblique.cpp
   physical_bounds.cpp

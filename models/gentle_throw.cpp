@@ -5,6 +5,7 @@
 
 #include "core/input_error.hpp"
 #include "core/metrics.hpp"
+#include "models/inelastic_flight.hpp"
 
 namespace vibcon {
 
@@ -25,7 +26,10 @@ GentleThrow gentle_throw(const Scenario& s, const std::vector<double>& layer_m_s
   t.thrown_fraction = std::clamp((t.lift - law.onset_lift) / law.span_lift, 0.0, 1.0);
   if (t.thrown_fraction == 0.0) return t;
   const double flight = t.lift - law.onset_lift;  // > 0 here: the lift above the onset
-  t.drift_m_s = -law.drift * s.drive.amplitude_m() * s.drive.omega() * flight;
+  // The flight starts at the onset, so the floor under it lifts by 1 + (lift - onset) in g.
+  t.gravity_drift_m_s = law.gravity_share * s.gravity_along() / s.drive.omega() *
+                        inelastic_flight(1.0 + flight).drift_factor;
+  t.drift_m_s = -law.drift * s.drive.amplitude_m() * s.drive.omega() * flight + t.gravity_drift_m_s;
   t.bed_mean_m_s = 0.0;
   for (int k = 0; k < n; ++k) {
     t.layer_mean_m_s[k] = (1.0 - t.thrown_fraction) * layer_m_s[k] + t.thrown_fraction * t.drift_m_s;

@@ -7,8 +7,13 @@
 // it while it flies, A omega times its flight time per period, and the flight time grows with
 // the lift above the onset (a harder launch flies longer), so to first order the thrown bed
 // drifts at drift * A omega * (Gamma tan(beta) - onset), and keeps speeding up past full throw
-// as the DEM's fast backward flows do. Every layer's period mean v becomes
-// (1 - phi) v + phi * (that drift). The throw is slow against the drive, so the chains' ODE is
+// as the DEM's fast backward flows do. While it flies, gravity's component along the trough
+// pulls it downhill as well: taken as the flight of a completely inelastic bed
+// (models/inelastic_flight) on a floor whose lift exceeds the onset's by Gamma tan(beta) - onset,
+// it falls back g sin(theta) t_f^2 / 2 each flight, which adds gravity_share * g_along / omega *
+// drift_factor to the drift (1: the ballistic share; the DEM's held-out runs at high lift show
+// the missing slope, about -0.7 mm/s per degree, docs/models.md). Every layer's period mean v
+// becomes (1 - phi) v + phi * (that drift). The throw is slow against the drive, so the chains' ODE is
 // left as it is, as with the film.
 #pragma once
 #include <vector>
@@ -23,12 +28,14 @@ struct GentleThrowLaw {
   double span_lift = 1.0;   // Gamma tan(beta) above the onset at which the whole bed is thrown
   double drift = 0.0;       // thrown bed's backward drift per unit of A omega and of lift above onset
   double lift_scale = 1.0;  // cohesion's share: the lift is Gamma tan(beta) * lift_scale (models/cohesion_load)
+  double gravity_share = 1.0;  // of the ballistic downhill fall during flight (0: the slope is ignored)
 };
 
 struct GentleThrow {
   double lift = 0.0;                 // the gentle faces' lift Gamma tan(beta) (0 on a smooth floor)
   double thrown_fraction = 0.0;      // phi, in [0, 1]
-  double drift_m_s = 0.0;            // the thrown bed's velocity relative to the trough (<= 0)
+  double drift_m_s = 0.0;            // the thrown bed's velocity relative to the trough
+  double gravity_drift_m_s = 0.0;    // the part of it from the slope's pull during flight
   double bed_mean_m_s = 0.0;         // the bed's mean velocity after the throw
   std::vector<double> layer_mean_m_s;  // each layer's mean after the throw, bottom first
 };

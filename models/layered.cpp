@@ -129,6 +129,9 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
        "backward drift of the thrown bed per unit of A omega and of the lift Gamma tan(beta) above "
        "the onset",
        0.0, 10.0, 0.0},
+      {"throw_gravity_share", "1",
+       "share of the ballistic downhill fall of the thrown bed during its flights (models/inelastic_flight)",
+       0.0, 10.0, 1.0},
       // Cohesion (models/cohesion_load): nothing changes for dry grains (Bond number 0).
       // cohesion_strength 0.6 is Rumpf's tensile strength of a random packing; cohesion_ratchet_bond
       // 1: the valleys' grains cement to the bed once cohesion matches their weight.
@@ -617,6 +620,7 @@ std::vector<double> LayeredSimulation::apply_grip_film_and_throw(Prediction& pre
   pred.extra["throw_lift"] = thrown.lift;
   pred.extra["thrown_fraction"] = thrown.thrown_fraction;
   pred.extra["throw_drift_mm_s"] = thrown.drift_m_s * 1e3;
+  pred.extra["throw_gravity_drift_mm_s"] = thrown.gravity_drift_m_s * 1e3;
   pred.extra["film_lift"] = film.lift;
   pred.extra["film_fraction"] = film.fluid_fraction;
   pred.extra["film_viscosity_m2_s"] = film.viscosity_m2_s;
@@ -710,7 +714,7 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
                     "must be 0 with fin_body = 1 (the fin body follows the fins' height itself)");
   setup.grip = fin_grip(s, p.at("fin_grip_exponent"));
   setup.gentle = {p.at("gentle_throw") == 1.0, p.at("throw_onset_lift"), p.at("throw_span_lift"),
-                  p.at("throw_drift"), lift_scale};
+                  p.at("throw_drift"), lift_scale, p.at("throw_gravity_share")};
   LayeredSimulation sim(s, setup, options);
   Prediction pred = sim.run();
   pred.model = name();

@@ -11,7 +11,8 @@
 # Stage 1 fits the chains, the floor and the film to the 26 runs of data/campaigns/reference.toml
 # (Gamma tan(beta) below 2.5, where the DEM hardly shows the gentle faces' throw, but at three
 # points). Stage 2 holds those chain and floor values and fits the film, the throw and the fins'
-# grip to all 46 reference runs (with data/campaigns/reference-fins.toml): one search over all
+# grip to all 46 reference runs (with data/campaigns/reference-fins.toml), without the thrown
+# bed's fall down the slope; stage 2b adds the fall and refits the throw alone. One search over all
 # the parameters at once ends at a higher cost, even with three times the effort (docs/calibration-and-verification.md,
 # Calibration and verification).
 # Stage 2 and the correction also learn from the twelve reference points repeated under lunar and
@@ -51,13 +52,24 @@ mkdir -p data/calibrations
   --bounds tip_shear_friction=0.5:10 --bounds floor_drag=0:10 --bounds film_fluidity=0:20 \
   --bounds film_onset_lift=0:4 --bounds film_span_lift=0.1:5 \
   --starts 6 --global-evaluations 1000 --max-periods 100 -o data/calibrations/layered-chains.json
+stage2=$(mktemp --suffix=.json)
+trap 'rm -f "$stage2"' EXIT
 "$vibcon" calibrate -m layered -d data/datasets/reference-dem.json -d data/datasets/reference-fins-dem.json \
   -d data/datasets/similarity-moon-dem.json -d data/datasets/similarity-mars-dem.json \
   --free film_fluidity,film_onset_lift,film_span_lift,throw_onset_lift,throw_span_lift,throw_drift,fin_grip_exponent \
-  --fix-from data/calibrations/layered-chains.json --fix gentle_throw=1 \
+  --fix-from data/calibrations/layered-chains.json --fix gentle_throw=1 --fix throw_gravity_share=0 \
   --bounds film_fluidity=0:20 --bounds film_onset_lift=0:4 --bounds film_span_lift=0.1:5 \
   --bounds throw_onset_lift=0:4 --bounds throw_span_lift=0.1:5 --bounds throw_drift=0:1 \
-  --bounds fin_grip_exponent=0:3 --starts 4 --global-evaluations 600 --max-periods 100 -o data/calibrations/layered.json
+  --bounds fin_grip_exponent=0:3 --starts 4 --global-evaluations 600 --max-periods 100 -o "$stage2"
+# Stage 2b turns on the thrown bed's ballistic fall down the slope (throw_gravity_share 1, not
+# fitted: docs/models.md) and refits the throw's three parameters alone, holding stage 2's film
+# and grip. The same seven refitted at once with the fall end at a higher cost (1739 with this
+# budget, 1439 with 8 starts of 1000, against 1370 here): docs/calibration-and-verification.md.
+"$vibcon" calibrate -m layered -d data/datasets/reference-dem.json -d data/datasets/reference-fins-dem.json \
+  -d data/datasets/similarity-moon-dem.json -d data/datasets/similarity-mars-dem.json \
+  --free throw_onset_lift,throw_span_lift,throw_drift --fix-from "$stage2" --fix throw_gravity_share=1 \
+  --bounds throw_onset_lift=0:4 --bounds throw_span_lift=0.1:5 --bounds throw_drift=0:1 \
+  --starts 3 --global-evaluations 300 --max-periods 100 -o data/calibrations/layered.json
 # Stage 3 holds every dry value and fits the cohesion term to the cohesive cell runs (Bond 1.5,
 # 5 and 40), with the dry runs beside them so that the range spans both; Bond 0 leaves the dry
 # answers as stage 2 made them.

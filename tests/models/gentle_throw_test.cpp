@@ -1,6 +1,7 @@
 // The layered model's gentle-face throw (models/gentle_throw): its lift, its limits (off, below
-// the onset, a smooth floor), the oracle of a fully thrown bed (its drift linear in A omega and
-// in the lift above the onset), the linear blend in between and the model's use of it.
+// the onset, a smooth floor), the oracle of a fully thrown bed on a level trough (its drift
+// linear in A omega and in the lift above the onset), the slope's pull during flight (odd in
+// theta, the inelastic flight's fall), the linear blend in between and the model's use of it.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,14 +10,17 @@
 #include "core/metrics.hpp"
 #include "core/units.hpp"
 #include "models/gentle_throw.hpp"
+#include "models/inelastic_flight.hpp"
 #include "models/registry.hpp"
 
 using namespace vibcon;
 
 namespace {
 
-Scenario drive(double amplitude_mm, double frequency_hz, double tan_beta = 0.5) {
+// Level by default, so that gravity pulls nothing along the trough during a flight.
+Scenario drive(double amplitude_mm, double frequency_hz, double tan_beta = 0.5, double incline_deg = 0.0) {
   Scenario s = paper_scenario();
+  s.trough.incline_rad = incline_deg * units::pi / 180.0;
   s.drive = Drive(amplitude_mm * 1e-3, frequency_hz);
   s.trough.fins = FinProfile::sawtooth(2.0, tan_beta, 0.4e-3);
   return s;
@@ -74,6 +78,30 @@ TEST_CASE("a fully thrown bed drifts back at drift * A omega * (lift - onset), w
   CHECK(gentle_throw(s, chains, earlier).bed_mean_m_s == Approx(2.0 * v).epsilon(1e-12));
 }
 
+TEST_CASE("on a slope the thrown bed also falls downhill while it flies, by the inelastic flight") {
+  const GentleThrowLaw law{true, 1.0, 1.0, 0.3};
+  const Scenario level = drive(0.5, 50.0);
+  const double lift = gentle_lift(level);
+  const double level_drift = gentle_throw(level, chains, law).drift_m_s;
+  const double factor = inelastic_flight(1.0 + lift - 1.0).drift_factor;
+  REQUIRE(factor > 0.0);
+  for (double deg : {1.0, 5.0, 10.0}) {
+    const Scenario s = drive(0.5, 50.0, 0.5, deg);
+    const GentleThrow t = gentle_throw(s, chains, law);
+    const double fall = -s.gravity() * std::sin(deg * units::pi / 180.0) / s.drive.omega() * factor;
+    CHECK(t.gravity_drift_m_s == Approx(fall).epsilon(1e-12));
+    CHECK(t.drift_m_s == Approx(level_drift + fall).epsilon(1e-12));
+    // The same slope the other way pulls the flying bed forward as much.
+    const GentleThrow mirrored = gentle_throw(drive(0.5, 50.0, 0.5, -deg), chains, law);
+    CHECK(mirrored.gravity_drift_m_s == Approx(-fall).epsilon(1e-12));
+    // Without the share the slope is not felt in flight.
+    GentleThrowLaw blind = law;
+    blind.gravity_share = 0.0;
+    CHECK(gentle_throw(s, chains, blind).drift_m_s == Approx(level_drift).epsilon(1e-12));
+  }
+  CHECK(gentle_throw(level, chains, law).gravity_drift_m_s == 0.0);
+}
+
 TEST_CASE("the thrown fraction grows linearly from the onset and blends the two velocities") {
   const Scenario s = drive(0.4, 50.0);  // lift = Gamma / 2
   const double lift = gentle_lift(s);
@@ -110,4 +138,15 @@ TEST_CASE("layered model with its bed fully thrown predicts the thrown drift") {
   // Off (the default) the chains convey this bed uphill.
   CHECK(find_model("layered").predict(s, {}, {}).conveying_velocity_m_s > 1e-3);
   CHECK_THROWS_AS(find_model("layered").predict(s, {{"gentle_throw", 0.5}}, {}), InputError);
+}
+
+TEST_CASE("layered model: a fully thrown bed conveys less the steeper the trough") {
+  const ParameterValues thrown{{"gentle_throw", 1.0}, {"throw_onset_lift", 0.5},
+                               {"throw_span_lift", 1.0}, {"throw_drift", 0.2}};
+  double previous = 1.0;
+  for (double deg : {1.0, 5.0, 10.0}) {
+    const double v = find_model("layered").predict(drive(0.5, 50.0, 0.5, deg), thrown, {}).conveying_velocity_m_s;
+    CHECK(v < previous);
+    previous = v;
+  }
 }

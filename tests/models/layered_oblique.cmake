@@ -8,6 +8,7 @@ vibcon_add_test_suite(layered_oblique_tests
   ${CMAKE_CURRENT_LIST_DIR}/layered_cohesion_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/film_flow_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/gentle_throw_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/inelastic_flight_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fin_grip_test.cpp
   LIBS vibcon_models)
 
