@@ -33,7 +33,7 @@ struct PredictOptions {
   double relative_tolerance = 1e-8;
   double absolute_tolerance_scale = 1e-7;  // times the drive amplitude (positions), A omega (velocities)
   int max_periods = 400;                   // cap when no periodic steady state is reached
-  int min_periods = 4;                     // warm-up before the steady-state test
+  int min_periods = 2;                     // warm-up before the steady-state test
   bool record_trajectory = false;
   int samples_per_period = 100;            // for the trajectory (the layered model: its own grid)
   int trajectory_periods = 3;              // last periods kept in the trajectory
