@@ -6,7 +6,8 @@
 //   m u_k' = m a + T_{k+1} - T_k   (T_0 = floor friction R, T_N = 0)
 //   T_k = K e_k + C (u_k - u_{k-1})                 chain force of interface k (between k-1, k)
 //   chains intact: e_k' = u_k - u_{k-1}, while |K e_k| <= mu_b N_k, N_k = (N - k) m g_n
-//   chains slipping (sign s): K e_k = s mu_b N_k, until the slider stops
+//   chains slipping (sign s): K e_k = s mu_b N_k, until the slider stops; intact chains break
+//   at the static limit r_s mu_b N_k (r_s >= 1: a packing at rest holds more than it slides with)
 //   floor: u_0 = 0 while -mu_back W <= m a + T_1 <= mu_fwd W, W = N m g_n; else
 //          R = -s mu_s W (s the sliding direction)
 // K = G / (h / N) (a shear modulus over the layer thickness), C = 2 zeta sqrt(K m).
@@ -90,6 +91,9 @@ std::vector<FreeParameter> LayeredModel::parameters() const {
   return {
       {"layers", "1", "number of layers (whole number)", 1.0, 20.0, 3.0, ParameterKind::WholeNumber},
       {"bulk_friction", "1", "Coulomb friction between layers (effective bulk friction)", 0.01, 50.0, 0.65},
+      {"bulk_static_ratio", "1",
+       "static over sliding friction between layers: intact chains break at ratio * bulk_friction",
+       1.0, 100.0, 1.0},
       {"chain_shear_modulus", "rho_p g d",
        "elastic shear stiffness of the force chains, G / (rho_p g d) (K = G / layer thickness)",
        0.1, 1e9, paper_chain_shear_modulus},
@@ -161,6 +165,7 @@ double sign_of(Slip s) { return static_cast<double>(static_cast<int>(s)); }
 struct Setup {
   int n;
   double m, K, C, mu_b;
+  double mu_bs = 0.0;  // static friction between layers: the intact chains' limit (>= mu_b)
   double floor_drag = 0.0;  // rate-dependent resistance of the sliding bottom layer [1/s]
   double cohesion = 0.0;    // sigma_c, added to every normal load [Pa]
   double depth = 0.0;       // bed depth [m], for the film
@@ -342,7 +347,7 @@ void LayeredSimulation::roots(double t, const double* y, double* g) const {
     g[2] = 1.0;
   }
   for (int k = 1; k < n_; ++k) {
-    const double limit = k_.mu_b * load(k, t);
+    const double limit = k_.mu_bs * load(k, t);
     const int r = chain_root(k);
     if (modes_[k] == Slip::Stick) {
       g[r] = k_.K * y[ie(k)] - limit;
@@ -366,7 +371,7 @@ void LayeredSimulation::decide_floor(double t) {
 // The chains hold while their elastic force is inside the friction cone; at the limit they
 // slip in the direction of the relative motion they resist.
 void LayeredSimulation::decide_chain(int k, double t) {
-  const double limit = k_.mu_b * load(k, t);
+  const double limit = (modes_[k] == Slip::Stick ? k_.mu_bs : k_.mu_b) * load(k, t);
   const double force = k_.K * y_[ie(k)];
   if (std::abs(force) < limit || (limit == 0.0 && force == 0.0)) {
     modes_[k] = Slip::Stick;
@@ -685,6 +690,7 @@ Prediction LayeredModel::predict(const Scenario& s, const ParameterValues& value
   setup.K = shear_modulus_pa / thickness;
   setup.C = 2.0 * p.at("chain_damping_ratio") * std::sqrt(setup.K * setup.m);
   setup.mu_b = p.at("bulk_friction");
+  setup.mu_bs = p.at("bulk_static_ratio") * setup.mu_b;
   setup.floor_drag = p.at("floor_drag") * std::sqrt(g / d);
   setup.floor = ratchet_law(s.trough.fins, p.at("wall_friction_factor") * s.material.friction_pw,
                             p.at("tip_shear_friction"));

@@ -58,9 +58,13 @@ trap 'rm -f "$stage2"' EXIT
   -d data/datasets/similarity-moon-dem.json -d data/datasets/similarity-mars-dem.json \
   --free film_fluidity,film_onset_lift,film_span_lift,throw_onset_lift,throw_span_lift,throw_drift,fin_grip_exponent \
   --fix-from data/calibrations/layered-chains.json --fix gentle_throw=1 --fix throw_gravity_share=0 \
+  --fix bulk_static_ratio=2.75 \
   --bounds film_fluidity=0:20 --bounds film_onset_lift=0:4 --bounds film_span_lift=0.1:5 \
   --bounds throw_onset_lift=0:4 --bounds throw_span_lift=0.1:5 --bounds throw_drift=0:1 \
   --bounds fin_grip_exponent=0:3 --starts 4 --global-evaluations 600 --max-periods 100 -o "$stage2"
+# From stage 2 on, intact chains break at tan 33 deg = 0.65, the sand's friction angle, and slide
+# with the kept chains' bulk_friction 0.2366: bulk_static_ratio 2.75 (docs/models.md). Stage 1
+# fitted the chains with the two equal; a stage 1 refit would need the ratio made again.
 # Stage 2b turns on the thrown bed's ballistic fall down the slope (throw_gravity_share 1, not
 # fitted: docs/models.md) and refits the throw's three parameters alone, holding stage 2's film
 # and grip. The same seven refitted at once with the fall end at a higher cost (1739 with this

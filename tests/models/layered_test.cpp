@@ -1,7 +1,8 @@
 // The layered-slip model: its analytic limits (one layer equals the single body on a smooth
 // floor, and on the fins when its bottom layer is the fin body; rigid chains move the bed as one
-// block; the ratchet's onset equals the single body's oracle), the paper's qualitative facts,
-// monotonic trends, event accuracy and bad input.
+// block; the ratchet's onset equals the single body's oracle; intact chains hold to the sliding
+// block's static limit), the paper's qualitative facts, monotonic trends, event accuracy and bad
+// input.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -102,6 +103,32 @@ TEST_CASE("v_c falls as the bed grows deeper and as theta grows") {
     CHECK(v < last);
     last = v;
   }
+}
+
+TEST_CASE("intact chains hold the layers at rest up to the static limit of a block on the slope") {
+  // A layer at rest on the slope, shaken along it at Gamma g, holds while the largest force it
+  // needs, m g (Gamma + sin theta), stays inside the static cone mu_s m g cos theta (the sliding
+  // block's threshold). At Gamma 0.5 on 5 deg that is mu_s above 0.59: 0.65 (tan 33 deg, the
+  // sand's friction angle) holds every layer, 0.48 does not, nor does a static friction equal to
+  // the sliding 0.24.
+  const Scenario s = at(0.2, 25.0);
+  const double gamma = 0.2e-3 * std::pow(2.0 * units::pi * 25.0, 2) / s.gravity();
+  const double theta = s.trough.incline_rad;
+  const double needed = (gamma + std::sin(theta)) / std::cos(theta);
+  REQUIRE(needed == Approx(0.593).margin(0.002));
+  auto run = [&](double ratio) {
+    return layered(s, {{"bulk_friction", 0.24}, {"bulk_static_ratio", ratio}});
+  };
+  const Prediction held = run(0.65 / 0.24);
+  for (int k = 1; k <= 3; ++k) CHECK(std::abs(layer_vc(held, k)) < 1e-6);
+  CHECK(held.state == FlowState::Stationary);
+  const Prediction weak = run(0.48 / 0.24);
+  CHECK(layer_vc(weak, 3) < -0.05);
+  // Past the threshold a larger static limit does not mean less creep: each break releases the
+  // difference to the sliding friction, so a stick-slip cycle can move further.
+  CHECK(layer_vc(run(1.0), 3) < -0.05);
+  // The static limit is never below the sliding one.
+  CHECK_THROWS_AS(run(0.9), InputError);
 }
 
 TEST_CASE("the floor drag slows the slip of the ratchet monotonically and leaves a bed at rest alone") {
