@@ -71,7 +71,7 @@ InelasticFlight inelastic_flight(double gamma_e) {
     // Landing where the floor still pulls away faster than g, the bed leaves again at once;
     // elsewhere it rides the floor to the next period's threshold.
     const double within = std::fmod(land, two_pi);
-    const double next = std::sin(within) >= 1.0 / gamma_e && within <= units::pi - threshold
+    const double next = std::sin(within) >= 1.0 / gamma_e
                             ? land
                             : threshold + two_pi * std::ceil((land - threshold) / two_pi);
     sum_tau += tau;

@@ -5,9 +5,9 @@
 // acceleration g_n(t) = g cos theta + Z''(t):
 //   m u_k' = m a + T_{k+1} - T_k   (T_0 = floor friction R, T_N = 0)
 //   T_k = K e_k + C (u_k - u_{k-1})                 chain force of interface k (between k-1, k)
-//   chains intact: e_k' = u_k - u_{k-1}, while |K e_k| <= mu_b N_k, N_k = (N - k) m g_n
-//   chains slipping (sign s): K e_k = s mu_b N_k, until the slider stops; intact chains break
-//   at the static limit r_s mu_b N_k (r_s >= 1: a packing at rest holds more than it slides with)
+//   chains intact: e_k' = u_k - u_{k-1}, while |K e_k| <= r_s mu_b N_k, N_k = (N - k) m g_n
+//     (r_s >= 1: a packing at rest holds more than it slides with)
+//   chains slipping (sign s): K e_k = s mu_b N_k, until the slider stops
 //   floor: u_0 = 0 while -mu_back W <= m a + T_1 <= mu_fwd W, W = N m g_n; else
 //          R = -s mu_s W (s the sliding direction)
 // K = G / (h / N) (a shear modulus over the layer thickness), C = 2 zeta sqrt(K m).
@@ -165,7 +165,7 @@ double sign_of(Slip s) { return static_cast<double>(static_cast<int>(s)); }
 struct Setup {
   int n;
   double m, K, C, mu_b;
-  double mu_bs = 0.0;  // static friction between layers: the intact chains' limit (>= mu_b)
+  double mu_bs;  // static friction between layers, r_s mu_b: the intact chains' limit
   double floor_drag = 0.0;  // rate-dependent resistance of the sliding bottom layer [1/s]
   double cohesion = 0.0;    // sigma_c, added to every normal load [Pa]
   double depth = 0.0;       // bed depth [m], for the film

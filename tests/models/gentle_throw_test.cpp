@@ -83,7 +83,7 @@ TEST_CASE("on a slope the thrown bed also falls downhill while it flies, by the 
   const Scenario level = drive(0.5, 50.0);
   const double lift = gentle_lift(level);
   const double level_drift = gentle_throw(level, chains, law).drift_m_s;
-  const double factor = inelastic_flight(1.0 + lift - 1.0).drift_factor;
+  const double factor = inelastic_flight(1.0 + (lift - law.onset_lift)).drift_factor;
   REQUIRE(factor > 0.0);
   for (double deg : {1.0, 5.0, 10.0}) {
     const Scenario s = drive(0.5, 50.0, 0.5, deg);
