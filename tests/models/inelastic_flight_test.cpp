@@ -1,6 +1,7 @@
 // The completely inelastic bed's flights (models/inelastic_flight): no flight at or below one g,
 // the take-off phase, the analytic period-one orbit at Gamma_e = sqrt(1 + pi^2) (a flight of
-// exactly one period), landings that really are the first contact, and the average beyond.
+// exactly one period), landings that really are the first contact, and past it the bed leaving
+// again inside the take-off window, period doubling and flights of more than one period.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -57,15 +58,33 @@ TEST_CASE("below sqrt(1 + pi^2) one flight a period, landing at the first contac
   }
 }
 
-TEST_CASE("beyond one period of flight the average is over the flights, and is the same every run") {
-  // Past sqrt(1 + pi^2) the bed lands inside the next take-off window and leaves again at once,
-  // then flies in period-doubled orbits, near the one-period orbit's drift or above it, a
-  // whole number of periods a cycle when each flight rides to the threshold.
-  for (double gamma : {3.5, 4.0, 4.6, 5.0, 6.0}) {
+TEST_CASE("beyond one period of flight: leaving again inside the window, whole-period cycles") {
+  const double two_pi = 2.0 * units::pi;
+  // Just past sqrt(1 + pi^2) the first flight lands inside the next take-off window and the bed
+  // leaves again at once; it settles on a one-flight orbit, which must last whole periods: here
+  // exactly one, so the drift factor is the one-period orbit's pi again.
+  const InelasticFlight settled = inelastic_flight(3.5);
+  CHECK(settled.flights == 1);
+  CHECK(settled.mean_flight_rad == Approx(two_pi).epsilon(1e-6));
+  CHECK(settled.mean_cycle_rad == Approx(two_pi).epsilon(1e-6));
+  CHECK(settled.drift_factor == Approx(units::pi).epsilon(1e-6));
+  // Further up, two flights share two periods (period doubling).
+  for (double gamma : {4.0, 4.6}) {
     const InelasticFlight f = inelastic_flight(gamma);
-    CHECK(f.flights >= 1);
-    CHECK(f.mean_cycle_rad >= f.mean_flight_rad);
+    CHECK(f.flights == 2);
+    CHECK(f.mean_cycle_rad == Approx(two_pi).epsilon(1e-9));
     CHECK(f.drift_factor > 0.9 * units::pi);
-    CHECK(inelastic_flight(gamma).drift_factor == f.drift_factor);
+  }
+  // Higher still, one flight from the threshold lasts between one and two periods, lands outside
+  // the window and rides to the threshold two periods on: the landing is the first contact.
+  for (double gamma : {5.0, 6.0}) {
+    const InelasticFlight f = inelastic_flight(gamma);
+    const double phi0 = std::asin(1.0 / gamma), tau = f.mean_flight_rad;
+    CHECK(f.flights == 1);
+    CHECK(tau > two_pi);
+    CHECK(tau < 2.0 * two_pi);
+    CHECK(f.mean_cycle_rad == Approx(2.0 * two_pi).epsilon(1e-12));
+    CHECK(std::abs(gap(gamma, phi0, tau)) < 1e-9 * gamma);
+    for (int i = 1; i < 1000; ++i) CHECK(gap(gamma, phi0, tau * i / 1000.0) > 0.0);
   }
 }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
 
 #include "core/input_error.hpp"
 #include "models/registry.hpp"
@@ -124,4 +125,25 @@ TEST_CASE("whole numbers and switches take only their values, and switches read 
   CHECK_THROWS_AS(parse_parameter_value(find_parameter(layered, "layers", "--param"), "on", "--param layers"),
                   InputError);
   CHECK_THROWS_WITH(find_parameter(layered, "no_such", "--param"), Catch::Contains("gentle_throw"));
+}
+
+TEST_CASE("every model: an orbit found from the second period is the one a long warm-up finds") {
+  // Two equal period ends of a system forced with the drive's period repeat in every later
+  // period, so testing from the second period must not stop on a transient: with eight periods
+  // of warm-up first, every periodic answer is the same to the orbit test's tolerance.
+  PredictOptions early, late;
+  early.min_periods = 2;
+  late.min_periods = 8;
+  for (const auto& m : all_models()) {
+    INFO(m->name());
+    for (const auto& [amplitude_mm, frequency_hz] : {std::pair{0.4, 40.0}, std::pair{0.2, 50.0}, std::pair{0.6, 30.0}, std::pair{0.6, 50.0}}) {
+      INFO(amplitude_mm << " mm, " << frequency_hz << " Hz");
+      const Prediction a = m->predict(test::at(amplitude_mm, frequency_hz), {}, early);
+      if (a.steady_period_multiple == 0) continue;  // not periodic: the block test decides
+      const Prediction b = m->predict(test::at(amplitude_mm, frequency_hz), {}, late);
+      CHECK(b.steady_period_multiple > 0);
+      CHECK(a.conveying_velocity_m_s == Approx(b.conveying_velocity_m_s).margin(1e-8));
+      CHECK(a.periods_simulated <= b.periods_simulated);
+    }
+  }
 }
